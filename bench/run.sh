@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Prints the front-end latency table (docs/performance.md): revolvec's
+# parse + check of the paper's rewards, and beside it what Python spends
+# compiling box 13's source (with no checking at all). Medians and 95th
+# percentiles over 2000 runs; the machine is shared, so compare ratios.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+scripts/build.sh >/dev/null
+build="${REVOLVEC_BUILD_DIR:-$root/build}"
+echo "## Front end: text to checked program"
+echo
+"$build/bench/bench_frontend" examples/paper "${1:-2000}"
+echo
+if [ -x /usr/bin/python3 ]; then
+  read -r p50 p95 < <(/usr/bin/python3 bench/python_compile.py "${1:-2000}")
+  echo "Python baseline, box 13: compile() + define the function, which checks nothing: p50 ${p50} us, p95 ${p95} us"
+else
+  echo "Python baseline skipped: no /usr/bin/python3"
+fi

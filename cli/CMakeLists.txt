@@ -1,0 +1,5 @@
+# The `revolvec` binary: one executable, one subcommand per task.
+add_executable(revolvec main.cpp cmd_check.cpp cmd_fmt.cpp cmd_diff.cpp cmd_info.cpp)
+target_include_directories(revolvec PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(revolvec PRIVATE rv_compiler rv_envs CLI11::CLI11)
+revolvec_warnings(revolvec)

@@ -1,0 +1,50 @@
+// The subcommands of the `revolvec` binary. main.cpp declares the command
+// line (CLI11) and calls these; each returns the process exit code:
+// 0 success, 1 a problem in a program (or, for diff, a difference),
+// 2 a usage or I/O error.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rv::cli {
+
+enum class ColorMode { Auto, Always, Never };
+
+struct CheckArgs {
+  std::vector<std::string> files;
+  std::optional<std::string> env;     // --env NAME
+  std::optional<std::string> schema;  // --schema FILE
+  std::string format = "text";        // text | json
+  ColorMode color = ColorMode::Auto;
+  std::vector<std::string> dump;      // tokens | syntax | checked
+  bool werror = false;                // warnings fail the check
+  bool quiet = false;                 // no "ok" lines
+};
+int run_check(const CheckArgs& args);
+
+struct FmtArgs {
+  std::vector<std::string> files;
+  bool write = false;  // rewrite the files in place
+  bool check = false;  // exit 1 when a file is not in canonical form
+  ColorMode color = ColorMode::Auto;
+};
+int run_fmt(const FmtArgs& args);
+
+struct DiffArgs {
+  std::string before, after;
+  std::string format = "text";
+  ColorMode color = ColorMode::Auto;
+};
+int run_diff(const DiffArgs& args);
+
+int run_explain(const std::optional<std::string>& code);
+int run_envs_list();
+int run_envs_show(const std::string& name);
+int run_builtins(const std::string& format);
+
+// True when output to `stream` (stdout or stderr) should be coloured.
+bool use_color(ColorMode mode, bool to_stderr);
+
+}  // namespace rv::cli

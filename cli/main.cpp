@@ -1,0 +1,83 @@
+// revolvec: the command line. Declares the subcommands and their options
+// with CLI11 and dispatches to cli/cmd_*.cpp.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "cli/commands.h"
+
+namespace {
+
+using rv::cli::ColorMode;
+
+void add_color_option(CLI::App* cmd, ColorMode& mode) {
+  static const std::map<std::string, ColorMode> kModes{
+      {"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}};
+  cmd->add_option("--color", mode, "Colour the output: auto (on a terminal), always, never")
+      ->transform(CLI::CheckedTransformer(kModes, CLI::ignore_case));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"revolvec: reward programs for reinforcement learning, designed and evolved "
+               "with language models"};
+  app.require_subcommand(1, 1);
+  app.set_version_flag("--version", "revolvec 0.1.0");
+
+  rv::cli::CheckArgs check;
+  CLI::App* check_cmd = app.add_subcommand("check", "Parse and type-check reward programs");
+  check_cmd->add_option("files", check.files, "Reward programs (.rv)")->required();
+  check_cmd->add_option("--env", check.env, "Check against this environment instead of the one the program names");
+  check_cmd->add_option("--schema", check.schema, "Check against a schema file (TOML) of your own");
+  check_cmd->add_option("--format", check.format, "Diagnostics as text or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  check_cmd->add_option("--dump", check.dump, "Print an intermediate form: tokens, syntax, checked")
+      ->check(CLI::IsMember({"tokens", "syntax", "checked"}));
+  check_cmd->add_flag("--werror", check.werror, "Treat warnings as errors");
+  check_cmd->add_flag("-q,--quiet", check.quiet, "Print nothing for clean programs");
+  add_color_option(check_cmd, check.color);
+
+  rv::cli::FmtArgs fmt;
+  CLI::App* fmt_cmd = app.add_subcommand("fmt", "Print reward programs in canonical form");
+  fmt_cmd->add_option("files", fmt.files, "Reward programs (.rv)")->required();
+  fmt_cmd->add_flag("-w,--write", fmt.write, "Rewrite the files in place");
+  fmt_cmd->add_flag("--check", fmt.check, "Exit with 1 if a file is not in canonical form");
+  add_color_option(fmt_cmd, fmt.color);
+
+  rv::cli::DiffArgs diff;
+  CLI::App* diff_cmd = app.add_subcommand("diff", "Show what changed between two reward programs");
+  diff_cmd->add_option("before", diff.before, "The parent program")->required();
+  diff_cmd->add_option("after", diff.after, "The child program")->required();
+  diff_cmd->add_option("--format", diff.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  add_color_option(diff_cmd, diff.color);
+
+  std::optional<std::string> code;
+  CLI::App* explain_cmd = app.add_subcommand("explain", "Explain a diagnostic code (or list them)");
+  explain_cmd->add_option("code", code, "A code such as RV1005");
+
+  CLI::App* envs_cmd = app.add_subcommand("envs", "List the environments and their variables");
+  std::string env_name;
+  CLI::App* envs_show = envs_cmd->add_subcommand("show", "Show one environment's schema");
+  envs_show->add_option("name", env_name, "Environment name")->required();
+
+  std::string builtins_format = "text";
+  CLI::App* builtins_cmd = app.add_subcommand("builtins", "List the built-in functions");
+  builtins_cmd->add_option("--format", builtins_format, "text or markdown")
+      ->check(CLI::IsMember({"text", "markdown"}));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code_out = app.exit(e);
+    return code_out == 0 ? 0 : 2;
+  }
+
+  if (check_cmd->parsed()) return rv::cli::run_check(check);
+  if (fmt_cmd->parsed()) return rv::cli::run_fmt(fmt);
+  if (diff_cmd->parsed()) return rv::cli::run_diff(diff);
+  if (explain_cmd->parsed()) return rv::cli::run_explain(code);
+  if (envs_show->parsed()) return rv::cli::run_envs_show(env_name);
+  if (envs_cmd->parsed()) return rv::cli::run_envs_list();
+  if (builtins_cmd->parsed()) return rv::cli::run_builtins(builtins_format);
+  return 2;
+}

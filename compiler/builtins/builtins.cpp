@@ -1,0 +1,123 @@
+#include "compiler/builtins/builtins.h"
+
+#include <algorithm>
+
+namespace rv {
+
+namespace {
+
+using S = BuiltinShape;
+using B = BuiltinId;
+
+constexpr std::string_view kMath = "math";
+constexpr std::string_view kTransform = "transforms";
+constexpr std::string_view kCombine = "combining";
+constexpr std::string_view kVector = "vectors";
+constexpr std::string_view kConvert = "conversions";
+
+// name, id, shape, arity, int_overload, transform, category, signature, doc
+constexpr Builtin kBuiltins[] = {
+    {"exp", B::Exp, S::Elementwise, 1, false, true, kTransform, "exp(x)", "e to the power x; overflows to inf above about 709.8"},
+    {"expm1", B::Expm1, S::Elementwise, 1, false, true, kTransform, "expm1(x)", "exp(x) - 1, accurate near 0"},
+    {"sigmoid", B::Sigmoid, S::Elementwise, 1, false, true, kTransform, "sigmoid(x)", "1 / (1 + exp(-x)), in [0, 1]"},
+    {"tanh", B::Tanh, S::Elementwise, 1, false, true, kTransform, "tanh(x)", "hyperbolic tangent, in [-1, 1]"},
+    {"softplus", B::Softplus, S::Elementwise, 1, false, true, kTransform, "softplus(x)", "log(1 + exp(x)), computed without overflow"},
+    {"log", B::Log, S::Elementwise, 1, false, false, kMath, "log(x)", "natural logarithm; log(0) = -inf, log of a negative number is NaN"},
+    {"log1p", B::Log1p, S::Elementwise, 1, false, false, kMath, "log1p(x)", "log(1 + x), accurate near 0"},
+    {"log2", B::Log2, S::Elementwise, 1, false, false, kMath, "log2(x)", "base-2 logarithm"},
+    {"log10", B::Log10, S::Elementwise, 1, false, false, kMath, "log10(x)", "base-10 logarithm"},
+    {"sqrt", B::Sqrt, S::Elementwise, 1, false, false, kMath, "sqrt(x)", "square root; NaN for negative x"},
+    {"abs", B::Abs, S::Elementwise, 1, true, false, kMath, "abs(x)", "absolute value (int for an int)"},
+    {"sign", B::Sign, S::Elementwise, 1, true, false, kMath, "sign(x)", "1 for x > 0, -1 for x < 0, x itself for 0, -0 and NaN"},
+    {"relu", B::Relu, S::Elementwise, 1, false, false, kMath, "relu(x)", "max(x, 0); NaN stays NaN"},
+    {"floor", B::Floor, S::Elementwise, 1, false, false, kMath, "floor(x)", "largest integral float <= x"},
+    {"ceil", B::Ceil, S::Elementwise, 1, false, false, kMath, "ceil(x)", "smallest integral float >= x"},
+    {"round", B::Round, S::Elementwise, 1, false, false, kMath, "round(x)", "nearest integral float, halves to even (as numpy.round)"},
+    {"sin", B::Sin, S::Elementwise, 1, false, false, kMath, "sin(x)", "sine (radians)"},
+    {"cos", B::Cos, S::Elementwise, 1, false, false, kMath, "cos(x)", "cosine (radians)"},
+    {"tan", B::Tan, S::Elementwise, 1, false, false, kMath, "tan(x)", "tangent (radians)"},
+    {"asin", B::Asin, S::Elementwise, 1, false, false, kMath, "asin(x)", "arcsine; NaN outside [-1, 1]"},
+    {"acos", B::Acos, S::Elementwise, 1, false, false, kMath, "acos(x)", "arccosine; NaN outside [-1, 1]"},
+    {"atan", B::Atan, S::Elementwise, 1, false, false, kMath, "atan(x)", "arctangent, in (-pi/2, pi/2)"},
+    {"sinh", B::Sinh, S::Elementwise, 1, false, false, kMath, "sinh(x)", "hyperbolic sine"},
+    {"cosh", B::Cosh, S::Elementwise, 1, false, false, kMath, "cosh(x)", "hyperbolic cosine"},
+    {"pow", B::Pow, S::Elementwise, 2, false, false, kMath, "pow(x, y)", "x to the power y, the same as x ** y; NaN for a negative x and a non-integral y"},
+    {"atan2", B::Atan2, S::Elementwise, 2, false, false, kMath, "atan2(y, x)", "angle of the point (x, y), in [-pi, pi]"},
+    {"hypot", B::Hypot, S::Elementwise, 2, false, false, kMath, "hypot(x, y)", "sqrt(x*x + y*y) without overflow"},
+    {"min", B::Min, S::Elementwise, 2, true, false, kCombine, "min(a, b)", "the smaller; NaN if either is NaN (as numpy.minimum)"},
+    {"max", B::Max, S::Elementwise, 2, true, false, kCombine, "max(a, b)", "the larger; NaN if either is NaN (as numpy.maximum)"},
+    {"clip", B::Clip, S::Elementwise, 3, true, false, kCombine, "clip(x, lo, hi)", "min(max(x, lo), hi): x limited to [lo, hi]; NaN stays NaN"},
+    {"sum", B::Sum, S::Reduction, 1, false, false, kVector, "sum(v)", "sum of the elements"},
+    {"mean", B::Mean, S::Reduction, 1, false, false, kVector, "mean(v)", "arithmetic mean"},
+    {"prod", B::Prod, S::Reduction, 1, false, false, kVector, "prod(v)", "product of the elements"},
+    {"std", B::Std, S::Reduction, 1, false, false, kVector, "std(v)", "population standard deviation (divides by N, as numpy.std)"},
+    {"var", B::Var, S::Reduction, 1, false, false, kVector, "var(v)", "population variance (divides by N, as numpy.var)"},
+    {"norm", B::Norm, S::Reduction, 1, false, false, kVector, "norm(v)", "Euclidean length sqrt(sum(v ** 2)) (as numpy.linalg.norm)"},
+    {"min", B::MinOf, S::Reduction, 1, false, false, kVector, "min(v)", "smallest element; NaN if any element is NaN"},
+    {"max", B::MaxOf, S::Reduction, 1, false, false, kVector, "max(v)", "largest element; NaN if any element is NaN"},
+    {"dot", B::Dot, S::Dot, 2, false, false, kVector, "dot(a, b)", "sum(a * b) of two vectors of the same length"},
+    {"len", B::Len, S::Len, 1, false, false, kVector, "len(v)", "number of elements, an int known at compile time"},
+    {"float", B::ToFloat, S::Convert, 1, false, false, kConvert, "float(x)", "x as a float; true is 1.0 and false is 0.0"},
+    {"int", B::ToInt, S::Convert, 1, false, false, kConvert, "int(x)", "x truncated toward zero; saturates at the int range, NaN becomes 0"},
+};
+
+}  // namespace
+
+std::span<const Builtin> all_builtins() { return kBuiltins; }
+
+std::vector<const Builtin*> find_builtins(std::string_view name) {
+  std::vector<const Builtin*> out;
+  for (const Builtin& b : kBuiltins) {
+    if (b.name == name) out.push_back(&b);
+  }
+  return out;
+}
+
+std::vector<std::string> builtin_names() {
+  std::vector<std::string> out;
+  for (const Builtin& b : kBuiltins) {
+    if (std::find(out.begin(), out.end(), b.name) == out.end()) out.emplace_back(b.name);
+  }
+  return out;
+}
+
+namespace {
+
+constexpr std::string_view kCategories[] = {kTransform, kMath, kCombine, kVector, kConvert};
+
+std::string_view category_note(std::string_view category) {
+  if (category == kVector) return "take float[N] and give a scalar";
+  if (category == kConvert) return "take a scalar";
+  return "apply elementwise: to an int or float, or to each element of a float[N] "
+         "(scalar arguments broadcast)";
+}
+
+}  // namespace
+
+std::string builtins_markdown() {
+  std::string out;
+  for (std::string_view category : kCategories) {
+    out += "**" + std::string(category) + "** (" + std::string(category_note(category)) + ")\n\n";
+    out += "| call | meaning |\n|---|---|\n";
+    for (const Builtin& b : kBuiltins) {
+      if (b.category != category) continue;
+      out += "| `" + std::string(b.signature) + "` | " + std::string(b.doc) + " |\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string builtins_reference_card() {
+  std::string out;
+  for (std::string_view category : kCategories) {
+    out += std::string(category) + " (" + std::string(category_note(category)) + "):\n";
+    for (const Builtin& b : kBuiltins) {
+      if (b.category != category) continue;
+      out += "  " + std::string(b.signature) + ": " + std::string(b.doc) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace rv

@@ -1,0 +1,170 @@
+// Calls of the checker: resolving a built-in by name and arity from the
+// built-in table and typing its arguments by the table's shape rules.
+#include <fmt/format.h>
+
+#include "compiler/check/checker.h"
+#include "compiler/support/text.h"
+
+namespace rv::check_detail {
+
+namespace {
+
+std::string signatures(const std::vector<const Builtin*>& overloads) {
+  std::vector<std::string> s;
+  for (const Builtin* b : overloads) s.emplace_back(b->signature);
+  return quoted_list(s);
+}
+
+// Help for common functions from Python and numpy that are not built-ins.
+const char* python_hint(std::string_view name) {
+  if (name == "square") return "write `x ** 2`";
+  if (name == "where" || name == "select") return "use a conditional: `if c then a else b`";
+  if (name == "bool") return "use a comparison, such as `x > 0.0`";
+  if (name == "linalg") return "for a Euclidean length write `norm(v)`";
+  if (name == "average") return "write `mean(v)`";
+  if (name == "array" || name == "asarray" || name == "list") {
+    return "vectors are written `[a, b, c]`; inputs already have their declared types";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+void Checker::unknown_function(const syntax::Call& c) {
+  std::string name = c.callee;
+  std::size_t dot = name.rfind('.');
+  std::string last = dot == std::string::npos ? name : name.substr(dot + 1);
+  if (dot != std::string::npos && !find_builtins(last).empty()) {
+    diags_.error("RV1008", c.callee_span, "`" + name + "`: built-ins have no module prefix")
+        .suggest(last, "write `" + last + "(...)`");
+    return;
+  }
+  Diagnostic& d = diags_.error("RV1007", c.callee_span, "unknown function `" + name + "`");
+  if (const char* hint = python_hint(last)) {
+    d.help(hint);
+    return;
+  }
+  std::vector<std::string> near = nearest_names(last, builtin_names());
+  if (!near.empty()) {
+    d.suggest(near[0], "did you mean " + quoted_list(near) + "?");
+  } else {
+    d.help("`revolvec builtins` lists the functions; there are no user-defined functions");
+  }
+}
+
+ExprPtr Checker::call(const syntax::Call& c, SourceSpan span) {
+  std::vector<const Builtin*> overloads = find_builtins(c.callee);
+  std::vector<ExprPtr> args;
+  bool ok = true;
+  for (const syntax::ExprPtr& a : c.args) {
+    args.push_back(expr(*a));
+    ok &= args.back() != nullptr;
+  }
+  if (overloads.empty()) {
+    unknown_function(c);
+    return nullptr;
+  }
+  const Builtin* chosen = nullptr;
+  for (const Builtin* b : overloads) {
+    if (b->arity == c.args.size()) chosen = b;
+  }
+  if (!chosen) {
+    std::string counts;
+    diags_.error("RV2002", span,
+                 fmt::format("`{}` does not take {} argument{}", c.callee, c.args.size(),
+                             c.args.size() == 1 ? "" : "s"))
+        .note("signatures: " + signatures(overloads));
+    return nullptr;
+  }
+  if (!ok) return nullptr;
+  return apply(*chosen, std::move(args), c, span);
+}
+
+ExprPtr Checker::apply(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
+                       SourceSpan span) {
+  switch (b.shape) {
+    case BuiltinShape::Elementwise: return elementwise(b, std::move(args), c, span);
+    case BuiltinShape::Convert: return convert(b, std::move(args[0]), c, span);
+    default: return vector_call(b, std::move(args), c, span);
+  }
+}
+
+ExprPtr Checker::elementwise(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
+                             SourceSpan span) {
+  uint32_t length = 0;
+  bool all_int = true;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const Type& t = args[i]->type;
+    if (!t.is_numeric()) {
+      diags_.error("RV2003", c.args[i]->span,
+                   fmt::format("`{}` takes numbers; argument {} is a bool", b.name, i + 1))
+          .help("convert with `float(...)`");
+      return nullptr;
+    }
+    if (t.is_vector()) {
+      if (length != 0 && length != t.length) {
+        diags_.error("RV2006", span,
+                     fmt::format("arguments of `{}` are vectors of different lengths", b.name));
+        return nullptr;
+      }
+      length = t.length;
+    }
+    all_int &= t.kind == ScalarKind::Int;
+  }
+  Type result = length ? Type::vector(length)
+                       : (all_int && b.int_overload ? Type::int_() : Type::float_());
+  for (ExprPtr& a : args) a = coerce(std::move(a), result);
+  ExprPtr e = make_node(Op::Call, result, span, std::move(args));
+  e->builtin = b.id;
+  return e;
+}
+
+ExprPtr Checker::convert(const Builtin& b, ExprPtr arg, const syntax::Call& c, SourceSpan span) {
+  if (arg->type.is_vector()) {
+    diags_.error("RV2003", c.args[0]->span,
+                 fmt::format("`{}` takes a scalar; this is a {}", b.name, to_string(arg->type)));
+    return nullptr;
+  }
+  bool to_float_target = b.id == BuiltinId::ToFloat;
+  ScalarKind target = to_float_target ? ScalarKind::Float : ScalarKind::Int;
+  if (arg->type.kind == target) return arg;
+  if (to_float_target && arg->type.kind == ScalarKind::Int) return to_float(std::move(arg));
+  std::vector<ExprPtr> args;
+  args.push_back(std::move(arg));
+  ExprPtr e = make_node(Op::Call, Type{target, 0}, span, std::move(args));
+  e->builtin = b.id;
+  return e;
+}
+
+ExprPtr Checker::vector_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
+                             SourceSpan span) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (!args[i]->type.is_vector()) {
+      diags_.error("RV2003", c.args[i]->span,
+                   fmt::format("`{}` takes a float[N]; {} is a {}", b.name,
+                               args.size() == 1 ? "the argument" : "argument " + std::to_string(i + 1),
+                               to_string(args[i]->type)))
+          .help(b.id == BuiltinId::MinOf || b.id == BuiltinId::MaxOf
+                    ? "for two numbers write `" + std::string(b.name) + "(a, b)`"
+                    : "vector functions reduce a vector; a scalar needs no reduction");
+      return nullptr;
+    }
+  }
+  if (b.shape == BuiltinShape::Len) {
+    ExprPtr e = make_node(Op::Const, Type::int_(), span);
+    e->ivalue = args[0]->type.length;
+    e->fvalue = static_cast<double>(e->ivalue);
+    return e;
+  }
+  if (b.shape == BuiltinShape::Dot && args[0]->type.length != args[1]->type.length) {
+    diags_.error("RV2006", span,
+                 fmt::format("`dot` of vectors of different lengths: {} and {}",
+                             to_string(args[0]->type), to_string(args[1]->type)));
+    return nullptr;
+  }
+  ExprPtr e = make_node(Op::Call, Type::float_(), span, std::move(args));
+  e->builtin = b.id;
+  return e;
+}
+
+}  // namespace rv::check_detail

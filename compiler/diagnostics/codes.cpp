@@ -1,0 +1,248 @@
+#include "compiler/diagnostics/codes.h"
+
+namespace rv {
+
+namespace {
+
+constexpr Severity E = Severity::Error;
+constexpr Severity W = Severity::Warning;
+
+constexpr CodeInfo kCodes[] = {
+    // ------------------------------------------------------------ input
+    {"RV0001", E, "cannot read the file",
+     R"(The path does not name a readable file: it does not exist, it is a
+directory, or reading it failed. `revolvec check` exits with status 2 (a usage
+or I/O problem, not a problem in a program).)"},
+    {"RV0002", E, "file too large",
+     R"(Reward programs are short (the paper's largest is under 60 lines). Files
+over the limit (1 MiB by default) are rejected before they are read in full, so
+a wrong path or a log file passed by mistake costs nothing.)"},
+    {"RV0003", E, "not UTF-8 text",
+     R"(A program must be UTF-8 text without NUL bytes. The error points at the
+first byte that is not valid UTF-8. This usually means a binary file was passed,
+or the text was saved in another encoding (Latin-1, UTF-16).)"},
+    {"RV0004", E, "empty program",
+     R"(The file holds nothing but whitespace and comments. A program has the form
+
+    reward NAME for ENV(input: type, ...) {
+        component c = ...
+    })"},
+    // ------------------------------------------------------------ syntax
+    {"RV0100", E, "unexpected character",
+     R"(The character cannot start any token of the language. Letters outside
+ASCII are allowed only in comments; typographic quotes, `$`, `@`, `?` and
+backquotes have no meaning in a reward program.)"},
+    {"RV0101", E, "syntax error",
+     R"(The parser found a token where the grammar does not allow it. The message
+says what was found and, when the choice is small, what was expected. Common
+causes: Python-style `if c:` blocks (the language uses braces: `if c { ... }`),
+a missing closing bracket, or a statement that does not start with `let`,
+`component`, `total` or `if`.)"},
+    {"RV0102", E, "malformed number",
+     R"(Text that starts like a number but is not one: `1e` (exponent without
+digits), `1.2.3`, `0x1F` (no hexadecimal literals), `2x` (write `2 * x`).
+Numbers are decimal: `3`, `0.5`, `.5`, `1e-5`, `2.5E3`.)"},
+    {"RV0103", E, "number out of range",
+     R"(A float literal that overflows to infinity or underflows to zero (such as
+`1e999` or `1e-400`), or an integer literal beyond 64 bits. Infinite and NaN
+constants are not allowed in programs; write a large finite bound instead.)"},
+    {"RV0104", E, "nesting too deep",
+     R"(Expressions or blocks nest more deeply than the limit (100 levels of
+brackets, operators or `if`s, or an expression tree deeper than 400). Reward
+programs never need this; the limit keeps the compiler's stack bounded on any
+input. Name intermediate values with `let` to flatten the expression.)"},
+    {"RV0105", E, "operator from another language",
+     R"(`&&`, `||`, `!` and `^` are not operators here. Write `and`, `or`, `not`,
+and `**` for powers (in Python `^` is bitwise exclusive or, never a power).)"},
+    {"RV0106", E, "assignment without `let`",
+     R"(Every name is introduced once, with `let` (an intermediate value) or
+`component` (a named reward term); names cannot be reassigned. Instead of
+
+    speed_score = -1
+    if ok { speed_score = 1 }
+
+write a conditional, or define the name on every branch:
+
+    let speed_score = if ok then 1.0 else -1.0)"},
+    {"RV0107", E, "`return` statement",
+     R"(A program does not return anything. Its reward terms are its `component`s
+and its total is `total = ...` (or, when `total` is omitted, the sum of the
+components).)"},
+    {"RV0108", E, "Python-style conditional expression",
+     R"(`a if c else b` is written `if c then a else b`. Chains use `elif`:
+`if c1 then a elif c2 then b else d`.)"},
+    {"RV0109", E, "attribute access",
+     R"(There are no objects or attributes: `env.speed`, `self.x` and
+`obs.torso_z` are not values. Declare the variable as an input of the program,
+`reward r for driving(speed: float)`, and use its plain name.)"},
+    {"RV0110", E, "string literal",
+     R"(There are no strings in reward programs. Python rewards often keep their
+terms in a dictionary (`reward_components["speed"] = ...`); here each term is
+a component: `component speed = ...`, and its name is what the logs and the
+LLM see.)"},
+    // ------------------------------------------------------------ names
+    {"RV1001", E, "unknown environment",
+     R"(The environment named after `for` has no schema. `revolvec envs` lists the
+environments revolvec knows; `--schema FILE` checks against a schema of your
+own, `--env NAME` against another environment.)"},
+    {"RV1002", E, "input not declared by the environment",
+     R"(A program's inputs may only be variables the environment declares in its
+schema (or named slices of them). The message suggests the nearest declared
+names; `revolvec envs show ENV` lists them all with types and units.)"},
+    {"RV1003", E, "input type differs from the declaration",
+     R"(An input's annotated type must be exactly the type the environment
+declares, e.g. `action_list: float[4]` when the schema says float[4]. Types are
+never converted at the boundary: a mismatch usually means the program assumes a
+different variable than the one the environment provides.)"},
+    {"RV1004", E, "duplicate input",
+     R"(The same variable appears twice in the input list. Remove one.)"},
+    {"RV1005", E, "unknown name",
+     R"(The name is not an input, a `let` or a `component` defined before this
+point. Names must be defined before they are used (there are no forward
+references), and a variable of the environment must be listed among the
+program's inputs to be used.)"},
+    {"RV1006", E, "duplicate definition",
+     R"(A name is defined twice, or a `let`/`component` reuses the name of an
+input. Every name has exactly one definition in a scope; use a new name for a
+new value. Two branches of one `if` may define the same name: that is how a
+value depends on a condition.)"},
+    {"RV1007", E, "unknown function",
+     R"(The function is not a built-in. `revolvec builtins` lists them (exp, log,
+sqrt, abs, clip, sigmoid, tanh, std, norm, ...). There are no user-defined
+functions.)"},
+    {"RV1008", E, "module prefix on a function",
+     R"(Built-ins are called by their plain names: `exp(x)`, not `np.exp(x)` or
+`math.exp(x)`; `norm(v)`, not `np.linalg.norm(v)`.)"},
+    {"RV1009", E, "`total` defined more than once",
+     R"(`total` is the program's reward and is defined at most once (or once on
+each branch of an `if`). To transform a total, compute it with a `let` first:
+
+    let raw = a + b
+    total = clip(raw, -1.0, 1.0))"},
+    {"RV1010", E, "name defined on some branches only",
+     R"(A name defined inside an `if` is visible after the `if` only when every
+branch defines it (and there is an `else`). Define it on the missing branches,
+or compute it with a conditional expression before the `if`.)"},
+    {"RV1011", E, "component or total defined on some branches only",
+     R"(A component or `total` set inside an `if` must be set on every branch,
+including an `else`, so that it has a value at every step. A component that
+is zero unless a condition holds is written
+
+    component bonus = if door_open then 10.0 else 0.0)"},
+    {"RV1012", E, "program defines no reward",
+     R"(The program has neither a `component` nor a `total`. Define at least one
+component (the total is then the sum of the components) or a `total`.)"},
+    {"RV1013", E, "function used as a value",
+     R"(A built-in function name was used without calling it. Call it:
+`exp(x)`, `len(v)`.)"},
+    {"RV1014", E, "too many components",
+     R"(A program defines more than 256 components. Reward programs have a
+handful; the limit bounds the cost of summing them and of tracking their
+statistics. Combine related terms into one component.)"},
+    // ------------------------------------------------------------ types
+    {"RV2001", E, "operator applied to the wrong types",
+     R"(Arithmetic takes numbers (int or float, scalars or float vectors),
+comparisons take numeric scalars (`==` and `!=` also bools), and `and`, `or`,
+`not` take bools. A bool is never silently used as a number: write
+`float(collision)` or `if collision then 1.0 else 0.0`.)"},
+    {"RV2002", E, "wrong number of arguments",
+     R"(The built-in takes a different number of arguments. The note lists its
+signatures; `revolvec builtins` shows all of them.)"},
+    {"RV2003", E, "arguments do not match the built-in",
+     R"(No signature of the built-in accepts the argument types. For example
+`std` takes a vector (`std(action_list)`), `dot` two vectors of the same
+length, and math functions take numbers, not bools.)"},
+    {"RV2004", E, "condition is not a bool",
+     R"(The condition of `if` and the operands of `and`, `or`, `not` must be bools.
+Numbers have no truth value: write `speed > 0.0`, not `speed`.)"},
+    {"RV2005", E, "branches have different types",
+     R"(The branches of a conditional (or the definitions of one name on the
+branches of an `if`) must have the same type; int and float mix (the result
+is float), a scalar mixes with a vector (it is broadcast), bool mixes only with
+bool.)"},
+    {"RV2006", E, "vector lengths differ",
+     R"(Elementwise operations on two vectors need equal lengths: a float[3] and a
+float[4] cannot be added. Slice one of them, e.g. `v[0:3]`.)"},
+    {"RV2007", E, "index out of bounds",
+     R"(Indices and slice bounds are checked when the program is compiled. For a
+float[N], valid indices are 0 to N-1 and -N to -1 (counting from the end);
+slice bounds lie in 0..N (or -N..-1).)"},
+    {"RV2008", E, "index is not a constant integer",
+     R"(Indices and slice bounds must be integers known when the program is
+compiled: literals, `let` names bound to such constants, and arithmetic on
+them (`+ - * //`, `len(v)`). A computed index such as `v[int(speed)]` is not
+allowed; it could fall outside the vector at run time.)"},
+    {"RV2009", E, "subscript of a value that is not a vector",
+     R"(Only vectors (float[N]) can be indexed or sliced.)"},
+    {"RV2010", E, "component is not a number",
+     R"(A component is a scalar reward term: a float (or an int, converted to
+float). A bool or a vector cannot be a component; convert it, e.g.
+`float(collision)`, `norm(v)`, `sum(v)`.)"},
+    {"RV2011", E, "total is not a number",
+     R"(`total` must be a float scalar (ints are converted). Reduce a vector with
+`sum`, `mean` or `norm`; convert a bool with `float(...)`.)"},
+    {"RV2012", E, "empty slice",
+     R"(The slice selects no elements (its start is not before its end). Vectors
+have at least one element.)"},
+    {"RV2013", E, "invalid vector literal",
+     R"(A vector literal `[a, b, c]` needs at least one element, and its elements
+must be numeric scalars; it has type float[N].)"},
+    {"RV2014", E, "invalid type",
+     R"(Types are `float`, `int`, `bool` and `float[N]` with a positive integer N.
+Python types such as `list`, `np.ndarray` or `float[]` are not types here; the
+environment's schema gives each variable's exact type.)"},
+    // ------------------------------------------------------------ lints
+    {"RV3001", W, "transform scaled by a bare literal",
+     R"(A transform such as exp, sigmoid, tanh or softplus is scaled by a literal,
+as in `exp(-d / 0.1)`. Name the scale as a temperature so the LLM (and you) can
+tune it on its own:
+
+    let dist_temp = 0.1
+    component near = exp(-d / dist_temp))"},
+    {"RV3002", W, "input never used",
+     R"(An input is declared but the program does not read it. Remove it from the
+input list, or use it.)"},
+    {"RV3003", W, "constant component",
+     R"(The component does not depend on any input, so it adds the same value at
+every step and teaches the policy nothing (it only shifts the return).)"},
+    {"RV3004", W, "component ignored by `total`",
+     R"(An explicit `total` does not use this component, so the component is
+logged and fed back to the LLM but has no effect on training. Use it in
+`total`, drop `total` (then it is the sum of the components), or turn the
+component into a `let`.)"},
+    {"RV3005", W, "`let` never used",
+     R"(A named value is defined but never used. Remove it, or use it (a
+temperature that is defined but not applied is a common mistake).)"},
+    // ------------------------------------------------------------ schemas
+    {"RV4001", E, "schema is not valid TOML",
+     R"(An environment schema file could not be parsed as TOML. The message gives
+the position of the error in the schema file.)"},
+    {"RV4002", E, "invalid schema",
+     R"(The schema parsed as TOML but does not describe an environment: a field is
+missing or has the wrong type, a type string is not a type, names repeat, or a
+named slice falls outside its variable. See docs/language.md, "Environment
+schemas", for the format.)"},
+};
+
+}  // namespace
+
+std::span<const CodeInfo> all_codes() { return kCodes; }
+
+std::string codes_markdown() {
+  std::string out = "| code | kind | meaning |\n|---|---|---|\n";
+  for (const CodeInfo& info : kCodes) {
+    out += "| " + std::string(info.code) + " | " +
+           (info.severity == Severity::Error ? "error" : "warning") + " | " +
+           std::string(info.title) + " |\n";
+  }
+  return out;
+}
+
+const CodeInfo* find_code(std::string_view code) {
+  for (const CodeInfo& info : kCodes) {
+    if (info.code == code) return &info;
+  }
+  return nullptr;
+}
+
+}  // namespace rv

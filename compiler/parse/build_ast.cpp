@@ -1,0 +1,546 @@
+#include "compiler/parse/build_ast.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdlib>
+
+#include "compiler/support/text.h"
+#include "compiler/syntax/printer.h"
+
+namespace rv {
+
+namespace {
+
+using RP = rvgen::RewardParser;
+using namespace syntax;
+
+SourceSpan token_span(const antlr4::Token* t) {
+  auto line = static_cast<uint32_t>(t->getLine());
+  auto col = static_cast<uint32_t>(t->getCharPositionInLine()) + 1;
+  auto len = static_cast<uint32_t>(utf8_length(t->getText()));
+  return SourceSpan{line, col, line, col + std::max<uint32_t>(len, 1)};
+}
+
+SourceSpan ctx_span(antlr4::ParserRuleContext* ctx) {
+  return SourceSpan::cover(token_span(ctx->getStart()), token_span(ctx->getStop()));
+}
+
+// Height of a node from its direct children (which already know theirs).
+struct ChildDepth {
+  static int of(const ExprPtr& e) { return e ? e->depth : 0; }
+  static int of(const std::vector<ExprPtr>& list) {
+    int d = 0;
+    for (const ExprPtr& e : list) d = std::max(d, e->depth);
+    return d;
+  }
+  int operator()(const Unary& u) const { return of(u.operand); }
+  int operator()(const Binary& b) const { return std::max(of(b.lhs), of(b.rhs)); }
+  // A chain of n comparisons becomes n - 1 nested `and`s when checked.
+  int operator()(const Compare& c) const {
+    return of(c.operands) + static_cast<int>(c.ops.size()) - 1;
+  }
+  int operator()(const Call& c) const { return of(c.args); }
+  int operator()(const Index& x) const { return std::max(of(x.base), of(x.index)); }
+  int operator()(const Slice& s) const { return std::max({of(s.base), of(s.lo), of(s.hi)}); }
+  // Each elif arm becomes one more nested select when checked.
+  int operator()(const Conditional& c) const {
+    return std::max({of(c.conditions), of(c.values), of(c.otherwise)}) +
+           static_cast<int>(c.conditions.size()) - 1;
+  }
+  int operator()(const VectorLit& v) const { return of(v.elements); }
+  template <class T>
+  int operator()(const T&) const { return 0; }
+};
+
+template <class Node>
+ExprPtr make(SourceSpan span, Node node) {
+  auto e = std::make_unique<Expr>();
+  e->span = span;
+  e->node = std::move(node);
+  e->depth = 1 + std::visit(ChildDepth{}, e->node);
+  if (e->depth > kMaxTreeDepth) throw TreeTooDeep{span};
+  return e;
+}
+
+std::string comment_text(const antlr4::Token* t) {
+  std::string s = t->getText().substr(1);  // drop '#'
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  return s;
+}
+
+// "1." -> "1.0", ".5" -> "0.5", "2E+3" -> "2e3", "007" -> "7".
+std::string canonical_number(std::string text, bool is_int) {
+  if (is_int) {
+    std::size_t nz = text.find_first_not_of('0');
+    return nz == std::string::npos ? "0" : text.substr(nz);
+  }
+  for (char& c : text) {
+    if (c == 'E') c = 'e';
+  }
+  if (auto plus = text.find("e+"); plus != std::string::npos) text.erase(plus + 1, 1);
+  if (text[0] == '.') text.insert(0, "0");
+  if (auto dot = text.find('.'); dot != std::string::npos) {
+    if (dot + 1 == text.size() || text[dot + 1] == 'e') text.insert(dot + 1, "0");
+  }
+  return text;
+}
+
+class AstBuilder {
+ public:
+  AstBuilder(antlr4::CommonTokenStream& tokens, Diagnostics& diags) : diags_(diags) {
+    for (antlr4::Token* t : tokens.getTokens()) {
+      if (t->getType() == RP::COMMENT) comments_.push_back(t);
+    }
+  }
+
+  /// program : REWARD name=IDENT FOR env=IDENT LPAREN paramList? RPAREN block EOF ;
+  Program program(RP::ProgramContext* ctx) {
+    Program p;
+    p.leading_comments = texts(take_before(ctx->REWARD()->getSymbol()->getTokenIndex()));
+    p.name = ctx->name->getText();
+    p.name_span = token_span(ctx->name);
+    p.env = ctx->env->getText();
+    p.env_span = token_span(ctx->env);
+    if (RP::ParamListContext* list = ctx->paramList()) {
+      std::size_t end = ctx->RPAREN()->getSymbol()->getTokenIndex();
+      std::vector<RP::ParamContext*> params = list->param();
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        std::size_t next = i + 1 < params.size() ? params[i + 1]->getStart()->getTokenIndex() : end;
+        p.params.push_back(param(params[i], next));
+      }
+    }
+    p.body = block(ctx->block());
+    p.trailing_comments = texts(take_before(ctx->EOF()->getSymbol()->getTokenIndex()));
+    return p;
+  }
+
+ private:
+  Diagnostics& diags_;
+  std::vector<antlr4::Token*> comments_;
+  std::size_t next_comment_ = 0;
+
+  // ---------------------------------------------------------------- comments
+
+  std::vector<antlr4::Token*> take_before(std::size_t token_index) {
+    std::vector<antlr4::Token*> out;
+    while (next_comment_ < comments_.size() &&
+           comments_[next_comment_]->getTokenIndex() < token_index) {
+      out.push_back(comments_[next_comment_++]);
+    }
+    return out;
+  }
+
+  // The comment that follows `last` on the same line (and before `limit`).
+  std::optional<std::string> take_trailing(const antlr4::Token* last, std::size_t limit) {
+    if (next_comment_ < comments_.size()) {
+      antlr4::Token* c = comments_[next_comment_];
+      if (c->getLine() == last->getLine() && c->getTokenIndex() < limit) {
+        ++next_comment_;
+        return comment_text(c);
+      }
+    }
+    return std::nullopt;
+  }
+
+  static std::vector<std::string> texts(const std::vector<antlr4::Token*>& tokens) {
+    std::vector<std::string> out;
+    for (antlr4::Token* t : tokens) out.push_back(comment_text(t));
+    return out;
+  }
+
+  // ---------------------------------------------------------------- header
+
+  /// param : IDENT COLON typeName ;
+  /// typeName : dotted (LBRACKET length=(INT | NUMBER | IDENT)? RBRACKET)? ;
+  Param param(RP::ParamContext* ctx, std::size_t next_index) {
+    Param p;
+    p.comments.leading = texts(take_before(ctx->getStart()->getTokenIndex()));
+    p.name = ctx->IDENT()->getText();
+    p.name_span = token_span(ctx->IDENT()->getSymbol());
+    RP::TypeNameContext* t = ctx->typeName();
+    p.type.base = t->dotted()->getText();
+    p.type.span = ctx_span(t);
+    if (t->LBRACKET()) p.type.length = t->length ? t->length->getText() : "";
+    p.comments.trailing = take_trailing(ctx->getStop(), next_index);  // after the comma too
+    return p;
+  }
+
+  // ---------------------------------------------------------------- statements
+
+  /// block : LBRACE statement* RBRACE ;
+  Block block(RP::BlockContext* ctx) {
+    Block b;
+    b.span = ctx_span(ctx);
+    std::size_t prev_line = ctx->LBRACE()->getSymbol()->getLine();
+    for (RP::StatementContext* s : ctx->statement()) {
+      std::optional<Stmt> stmt = statement(s, prev_line, b.statements.empty());
+      prev_line = s->getStop()->getLine();
+      if (stmt) b.statements.push_back(std::move(*stmt));
+    }
+    b.closing_comments = texts(take_before(ctx->RBRACE()->getSymbol()->getTokenIndex()));
+    return b;
+  }
+
+  /// statement : (letStmt | componentStmt | totalStmt | ifStmt | assignStmt | returnStmt) SEMI? ;
+  std::optional<Stmt> statement(RP::StatementContext* ctx, std::size_t prev_line, bool first) {
+    Stmt s;
+    s.span = ctx_span(ctx);
+    std::vector<antlr4::Token*> leading = take_before(ctx->getStart()->getTokenIndex());
+    std::size_t first_line = leading.empty() ? ctx->getStart()->getLine() : leading[0]->getLine();
+    s.comments.blank_line_before = !first && first_line > prev_line + 1;
+    s.comments.leading = texts(leading);
+    std::size_t limit = ctx->getStop()->getTokenIndex() + 2;  // a comment right after the stop
+    if (RP::IfStmtContext* i = ctx->ifStmt()) {
+      s.node = if_stmt(i);
+    } else if (RP::ReturnStmtContext* r = ctx->returnStmt()) {
+      return_stmt(r);
+      take_before(ctx->getStop()->getTokenIndex() + 1);
+      return std::nullopt;
+    } else {
+      s.node = simple_stmt(ctx);
+      // Comments inside a multi-line expression move above the statement.
+      for (const std::string& c : texts(take_before(ctx->getStop()->getTokenIndex())))
+        s.comments.leading.push_back(c);
+    }
+    s.comments.trailing = take_trailing(ctx->getStop(), limit);
+    return s;
+  }
+
+  decltype(Stmt::node) simple_stmt(RP::StatementContext* ctx) {
+    if (RP::LetStmtContext* l = ctx->letStmt()) {
+      /// letStmt : LET IDENT ASSIGN expr ;
+      return LetStmt{l->IDENT()->getText(), token_span(l->IDENT()->getSymbol()), expr(l->expr())};
+    }
+    if (RP::ComponentStmtContext* c = ctx->componentStmt()) {
+      /// componentStmt : COMPONENT IDENT ASSIGN expr ;
+      return ComponentStmt{c->IDENT()->getText(), token_span(c->IDENT()->getSymbol()),
+                           expr(c->expr())};
+    }
+    if (RP::TotalStmtContext* t = ctx->totalStmt()) {
+      /// totalStmt : TOTAL ASSIGN expr ;
+      return TotalStmt{expr(t->expr())};
+    }
+    return assign_stmt(ctx->assignStmt());
+  }
+
+  /// assignStmt : IDENT ASSIGN expr ;   (error production)
+  LetStmt assign_stmt(RP::AssignStmtContext* ctx) {
+    std::string name = ctx->IDENT()->getText();
+    SourceSpan at = token_span(ctx->IDENT()->getSymbol());
+    diags_.error("RV0106", at, "`" + name + " = ...` assigns without `let`")
+        .suggest("let " + name, "introduce the name with `let " + name + " = ...` (or `component " +
+                                    name + " = ...` for a reward term)")
+        .note("names are defined once and cannot be reassigned");
+    LetStmt let{name, at, expr(ctx->expr())};
+    let.from_assignment = true;
+    return let;
+  }
+
+  /// returnStmt : RETURN expr? ;   (error production)
+  void return_stmt(RP::ReturnStmtContext* ctx) {
+    diags_.error("RV0107", token_span(ctx->RETURN()->getSymbol()), "there is no `return`")
+        .help("define the reward with `total = ...`, or omit `total` to sum the components");
+  }
+
+  /// ifStmt : IF expr block elifClause* elseClause? ;
+  /// elifClause : (ELIF | ELSE IF) expr block ;
+  /// elseClause : ELSE block ;
+  IfStmt if_stmt(RP::IfStmtContext* ctx) {
+    IfStmt s;
+    s.conditions.push_back(expr(ctx->expr()));
+    s.blocks.push_back(block(ctx->block()));
+    for (RP::ElifClauseContext* e : ctx->elifClause()) {
+      s.conditions.push_back(expr(e->expr()));
+      s.blocks.push_back(block(e->block()));
+    }
+    if (RP::ElseClauseContext* e = ctx->elseClause()) s.else_block = block(e->block());
+    // Each branch becomes one more nested select of every name it defines.
+    if (s.conditions.size() > static_cast<std::size_t>(kMaxTreeDepth)) {
+      throw TreeTooDeep{token_span(ctx->IF()->getSymbol())};
+    }
+    return s;
+  }
+
+  // ---------------------------------------------------------------- expressions
+
+  /// expr : IF expr THEN expr (ELIF expr THEN expr)* ELSE expr   # ifExpr
+  ///      | orExpr (IF orExpr ELSE expr)?                        # plainExpr
+  ExprPtr expr(RP::ExprContext* ctx) {
+    if (auto* c = dynamic_cast<RP::IfExprContext*>(ctx)) return if_expr(c);
+    auto* p = static_cast<RP::PlainExprContext*>(ctx);
+    ExprPtr value = or_expr(p->orExpr(0));
+    if (!p->IF()) return value;
+    Conditional c;
+    c.conditions.push_back(or_expr(p->orExpr(1)));
+    c.values.push_back(std::move(value));
+    c.otherwise = expr(p->expr());
+    ExprPtr out = make(ctx_span(ctx), std::move(c));
+    diags_.error("RV0108", token_span(p->IF()->getSymbol()),
+                 "Python-style conditional expression")
+        .suggest(print_expr(*out), "write `" + print_expr(*out) + "`");
+    return out;
+  }
+
+  ExprPtr if_expr(RP::IfExprContext* ctx) {
+    std::vector<RP::ExprContext*> parts = ctx->expr();
+    Conditional c;
+    for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
+      c.conditions.push_back(expr(parts[i]));
+      c.values.push_back(expr(parts[i + 1]));
+    }
+    RP::ExprContext* last = parts.back();
+    c.otherwise = expr(last);
+    if (dynamic_cast<RP::IfExprContext*>(last)) {  // `else if`: fold into elif
+      auto& inner = std::get<Conditional>(c.otherwise->node);
+      for (auto& e : inner.conditions) c.conditions.push_back(std::move(e));
+      for (auto& e : inner.values) c.values.push_back(std::move(e));
+      ExprPtr rest = std::move(inner.otherwise);
+      c.otherwise = std::move(rest);
+    }
+    return make(ctx_span(ctx), std::move(c));
+  }
+
+  // Folds `first (op next)*` left to right; `op_of` maps a terminal to a BinaryOp.
+  template <class Operand, class Build, class OpOf>
+  ExprPtr fold_left(antlr4::ParserRuleContext* ctx, Build build, OpOf op_of) {
+    ExprPtr acc;
+    std::optional<BinaryOp> pending;
+    for (antlr4::tree::ParseTree* child : ctx->children) {
+      if (auto* operand = dynamic_cast<Operand*>(child)) {
+        ExprPtr rhs = build(operand);
+        if (!acc) {
+          acc = std::move(rhs);
+        } else {
+          SourceSpan span = SourceSpan::cover(acc->span, rhs->span);
+          acc = make(span, Binary{*pending, std::move(acc), std::move(rhs)});
+        }
+      } else if (auto* term = dynamic_cast<antlr4::tree::TerminalNode*>(child)) {
+        pending = op_of(term->getSymbol());
+      }
+    }
+    return acc;
+  }
+
+  BinaryOp logical_op(antlr4::Token* t, BinaryOp op, const char* word) {
+    if (t->getType() == RP::C_AND || t->getType() == RP::C_OR) {
+      diags_.error("RV0105", token_span(t), "`" + t->getText() + "` is not an operator here")
+          .suggest(word, std::string("write `") + word + "`");
+    }
+    return op;
+  }
+
+  /// orExpr : andExpr ((OR | C_OR) andExpr)* ;
+  ExprPtr or_expr(RP::OrExprContext* ctx) {
+    return fold_left<RP::AndExprContext>(
+        ctx, [&](RP::AndExprContext* c) { return and_expr(c); },
+        [&](antlr4::Token* t) { return logical_op(t, BinaryOp::Or, "or"); });
+  }
+
+  /// andExpr : notExpr ((AND | C_AND) notExpr)* ;
+  ExprPtr and_expr(RP::AndExprContext* ctx) {
+    return fold_left<RP::NotExprContext>(
+        ctx, [&](RP::NotExprContext* c) { return not_expr(c); },
+        [&](antlr4::Token* t) { return logical_op(t, BinaryOp::And, "and"); });
+  }
+
+  /// notExpr : (NOT | C_NOT) notExpr | comparison ;
+  ExprPtr not_expr(RP::NotExprContext* ctx) {
+    if (RP::ComparisonContext* c = ctx->comparison()) return comparison(c);
+    if (antlr4::tree::TerminalNode* bang = ctx->C_NOT()) {
+      diags_.error("RV0105", token_span(bang->getSymbol()), "`!` is not an operator here")
+          .suggest("not ", "write `not`");
+    }
+    return make(ctx_span(ctx), Unary{UnaryOp::Not, not_expr(ctx->notExpr())});
+  }
+
+  /// comparison : additive (compareOp additive)* ;
+  ExprPtr comparison(RP::ComparisonContext* ctx) {
+    std::vector<RP::AdditiveContext*> parts = ctx->additive();
+    if (parts.size() == 1) return additive(parts[0]);
+    Compare c;
+    for (RP::AdditiveContext* a : parts) c.operands.push_back(additive(a));
+    for (RP::CompareOpContext* op : ctx->compareOp()) c.ops.push_back(compare_op(op));
+    return make(ctx_span(ctx), std::move(c));
+  }
+
+  static CompareOp compare_op(RP::CompareOpContext* ctx) {
+    switch (ctx->getStart()->getType()) {
+      case RP::LT: return CompareOp::Lt;
+      case RP::LE: return CompareOp::Le;
+      case RP::GT: return CompareOp::Gt;
+      case RP::GE: return CompareOp::Ge;
+      case RP::EQ: return CompareOp::Eq;
+      default: return CompareOp::Ne;
+    }
+  }
+
+  /// additive : multiplicative ((PLUS | MINUS) multiplicative)* ;
+  ExprPtr additive(RP::AdditiveContext* ctx) {
+    return fold_left<RP::MultiplicativeContext>(
+        ctx, [&](RP::MultiplicativeContext* c) { return multiplicative(c); },
+        [](antlr4::Token* t) { return t->getType() == RP::PLUS ? BinaryOp::Add : BinaryOp::Sub; });
+  }
+
+  /// multiplicative : unary ((STAR | SLASH | DSLASH | PERCENT) unary)* ;
+  ExprPtr multiplicative(RP::MultiplicativeContext* ctx) {
+    return fold_left<RP::UnaryContext>(
+        ctx, [&](RP::UnaryContext* c) { return unary(c); },
+        [](antlr4::Token* t) {
+          switch (t->getType()) {
+            case RP::STAR: return BinaryOp::Mul;
+            case RP::SLASH: return BinaryOp::Div;
+            case RP::DSLASH: return BinaryOp::FloorDiv;
+            default: return BinaryOp::Mod;
+          }
+        });
+  }
+
+  /// unary : (MINUS | PLUS) unary | power ;
+  ExprPtr unary(RP::UnaryContext* ctx) {
+    if (RP::PowerContext* p = ctx->power()) return power(p);
+    UnaryOp op = ctx->MINUS() ? UnaryOp::Neg : UnaryOp::Plus;
+    return make(ctx_span(ctx), Unary{op, unary(ctx->unary())});
+  }
+
+  /// power : postfix ((POW | CARET) unary)? ;
+  ExprPtr power(RP::PowerContext* ctx) {
+    ExprPtr base = postfix(ctx->postfix());
+    if (!ctx->unary()) return base;
+    if (antlr4::tree::TerminalNode* caret = ctx->CARET()) {
+      diags_.error("RV0105", token_span(caret->getSymbol()), "`^` is not an operator here")
+          .suggest("**", "write `**` for a power");
+    }
+    ExprPtr exponent = unary(ctx->unary());
+    return make(ctx_span(ctx), Binary{BinaryOp::Pow, std::move(base), std::move(exponent)});
+  }
+
+  /// postfix : primary (LBRACKET subscript RBRACKET)* ;
+  /// subscript : expr # indexSubscript | lo=expr? COLON hi=expr? # sliceSubscript ;
+  ExprPtr postfix(RP::PostfixContext* ctx) {
+    ExprPtr acc = primary(ctx->primary());
+    std::vector<antlr4::tree::TerminalNode*> closers = ctx->RBRACKET();
+    std::vector<RP::SubscriptContext*> subs = ctx->subscript();
+    for (std::size_t i = 0; i < subs.size(); ++i) {
+      SourceSpan span = SourceSpan::cover(acc->span, token_span(closers[i]->getSymbol()));
+      if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(subs[i])) {
+        ExprPtr lo = s->lo ? expr(s->lo) : nullptr;
+        ExprPtr hi = s->hi ? expr(s->hi) : nullptr;
+        acc = make(span, Slice{std::move(acc), std::move(lo), std::move(hi)});
+      } else {
+        auto* x = static_cast<RP::IndexSubscriptContext*>(subs[i]);
+        acc = make(span, Index{std::move(acc), expr(x->expr())});
+      }
+    }
+    return acc;
+  }
+
+  ExprPtr primary(RP::PrimaryContext* ctx) {
+    SourceSpan span = ctx_span(ctx);
+    if (auto* n = dynamic_cast<RP::IntLiteralContext*>(ctx)) return int_literal(n, span);
+    if (auto* n = dynamic_cast<RP::FloatLiteralContext*>(ctx)) return float_literal(n, span);
+    if (auto* n = dynamic_cast<RP::BadNumberContext*>(ctx)) return bad_number(n, span);
+    if (dynamic_cast<RP::StringLiteralContext*>(ctx)) {
+      diags_.error("RV0110", span, "there are no strings in reward programs")
+          .help("a dictionary of reward terms is written as components: `component NAME = ...`");
+      return make(span, ErrorExpr{});
+    }
+    if (auto* b = dynamic_cast<RP::BoolLiteralContext*>(ctx)) {
+      return make(span, BoolLit{b->TRUE() != nullptr});
+    }
+    if (auto* p = dynamic_cast<RP::ParenExprContext*>(ctx)) {
+      ExprPtr inner = expr(p->expr());
+      inner->span = span;
+      return inner;
+    }
+    if (auto* v = dynamic_cast<RP::VectorLiteralContext*>(ctx)) {
+      VectorLit lit;
+      if (v->argList()) lit.elements = args(v->argList());
+      return make(span, std::move(lit));
+    }
+    return name_or_call(static_cast<RP::NameOrCallContext*>(ctx), span);
+  }
+
+  /// primary : INT
+  ExprPtr int_literal(RP::IntLiteralContext* ctx, SourceSpan span) {
+    std::string text = ctx->INT()->getText();
+    NumberLit n{canonical_number(text, true), true};
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n.int_value);
+    if (ec != std::errc()) {
+      double approx = std::strtod(text.c_str(), nullptr);
+      diags_.error("RV0103", span, "integer literal `" + text + "` does not fit in 64 bits")
+          .help("write it as a float, such as `" + format_double(approx) + "`");
+      return make(span, ErrorExpr{});
+    }
+    n.value = static_cast<double>(n.int_value);
+    return make(span, std::move(n));
+  }
+
+  /// primary : NUMBER
+  ExprPtr float_literal(RP::FloatLiteralContext* ctx, SourceSpan span) {
+    std::string text = ctx->NUMBER()->getText();
+    NumberLit n{canonical_number(text, false), false};
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n.value);
+    if (ec != std::errc() || end != text.data() + text.size()) {
+      bool tiny = text.find("e-") != std::string::npos || text.find("E-") != std::string::npos;
+      diags_.error("RV0103", span,
+                   "float literal `" + text + "` " +
+                       (tiny ? "underflows (smaller than the smallest normal double)"
+                             : "overflows to infinity"))
+          .help(tiny ? "use 0.0, or a scale that is representable" : "use a large finite bound");
+      return make(span, ErrorExpr{});
+    }
+    return make(span, std::move(n));
+  }
+
+  /// primary : BAD_NUMBER   (error production)
+  ExprPtr bad_number(RP::BadNumberContext* ctx, SourceSpan span) {
+    std::string text = ctx->BAD_NUMBER()->getText();
+    Diagnostic& d = diags_.error("RV0102", span, "malformed number `" + text + "`");
+    std::size_t letters = text.find_first_of("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ_");
+    if (text.size() > 1 && (text[1] == 'x' || text[1] == 'X')) {
+      d.note("numbers are decimal; there are no hexadecimal literals");
+    } else if (std::count(text.begin(), text.end(), '.') > 1) {
+      d.note("a number has at most one decimal point");
+    } else if (letters != std::string::npos) {
+      std::string digits = text.substr(0, letters);
+      d.help("to multiply, write `" + digits + " * " + text.substr(letters) + "`");
+    } else {
+      d.note("an exponent needs digits, as in `1e-5`");
+    }
+    return make(span, ErrorExpr{});
+  }
+
+  /// primary : dotted (LPAREN argList? RPAREN)?     dotted : IDENT (DOT IDENT)* ;
+  ExprPtr name_or_call(RP::NameOrCallContext* ctx, SourceSpan span) {
+    RP::DottedContext* dotted = ctx->dotted();
+    std::string text = dotted->getText();
+    if (ctx->LPAREN()) {
+      Call call{text, ctx_span(dotted), {}};
+      if (ctx->argList()) call.args = args(ctx->argList());
+      return make(span, std::move(call));
+    }
+    if (dotted->IDENT().size() == 1) return make(span, Name{text});
+    std::string last = dotted->IDENT().back()->getText();
+    diags_.error("RV0109", span, "`" + text + "`: there is no attribute access")
+        .help("declare `" + last + "` as an input of the program and write `" + last + "`");
+    return make(span, ErrorExpr{});
+  }
+
+  /// argList : expr (COMMA expr)* COMMA? ;
+  std::vector<ExprPtr> args(RP::ArgListContext* ctx) {
+    std::vector<ExprPtr> out;
+    for (RP::ExprContext* e : ctx->expr()) out.push_back(expr(e));
+    return out;
+  }
+};
+
+}  // namespace
+
+syntax::Program build_syntax_tree(rvgen::RewardParser::ProgramContext* tree,
+                                  antlr4::CommonTokenStream& tokens, Diagnostics& diags) {
+  AstBuilder builder(tokens, diags);
+  return builder.program(tree);
+}
+
+}  // namespace rv

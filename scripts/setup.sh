@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Installs every Debian package revolvec needs to build, test and fuzz.
+#
+# Idempotent and non-interactive: packages already present are not touched,
+# and apt is only called when something is missing. Runs as root or through
+# sudo. The list is the single place that names the project's dependencies;
+# keep it in step with the find_package calls in CMakeLists.txt.
+set -euo pipefail
+
+packages=(
+  # build
+  cmake ninja-build g++ ccache binutils pkg-config
+  # parser generator and runtime (uuid-dev is linked by the runtime but not a
+  # dependency of its package)
+  antlr4 libantlr4-runtime-dev uuid-dev
+  # libraries used by the front end
+  libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libdtl-dev
+  # tests
+  doctest-dev
+  # fuzzing: clang with libFuzzer and the sanitizer runtimes
+  clang-16 libfuzzer-16-dev libclang-rt-16-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null; then
+    sudo_cmd=(sudo)
+  else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 2
+  fi
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,20 @@
+# Tests: doctest unit and golden tests in one binary (run through ctest),
+# plus command-line tests of the `revolvec` binary's exit codes and output.
+add_executable(rv_tests
+  unit/main.cpp
+  unit/test_support.cpp
+  unit/golden_test.cpp
+  unit/parse_test.cpp
+  unit/printer_test.cpp
+  unit/check_test.cpp
+  unit/schema_test.cpp
+  unit/diff_test.cpp
+  unit/hostile_input_test.cpp
+  unit/docs_test.cpp)
+target_link_libraries(rv_tests PRIVATE rv_compiler rv_envs doctest::doctest)
+target_compile_definitions(rv_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+revolvec_warnings(rv_tests)
+
+add_test(NAME unit_and_golden COMMAND rv_tests)
+add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:revolvec>
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
