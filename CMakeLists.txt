@@ -34,6 +34,7 @@ endif()
 add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(envs)
+add_subdirectory(runtime)
 
 if(REVOLVEC_FUZZ)
   add_subdirectory(fuzz)

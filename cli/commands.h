@@ -39,6 +39,21 @@ struct DiffArgs {
 };
 int run_diff(const DiffArgs& args);
 
+struct EvalArgs {
+  std::string file;
+  std::string input = "-";       // JSON object or JSON lines; "-" for stdin
+  std::string engine = "jit";    // jit | interp
+  std::string opt = "O2";        // O0 | O2
+  std::string format = "auto";   // auto (text for one input, json lines for several) | text | json
+  std::string nonfinite = "none";  // none | error | bound | zero
+  double bound = 1e6;
+  std::string emit = "llvm";     // compile: llvm | asm
+  std::optional<std::string> env, schema;
+  ColorMode color = ColorMode::Auto;
+};
+int run_eval(const EvalArgs& args);
+int run_compile(const EvalArgs& args);
+
 int run_explain(const std::optional<std::string>& code);
 int run_envs_list();
 int run_envs_show(const std::string& name);

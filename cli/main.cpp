@@ -51,6 +51,30 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--format", diff.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   add_color_option(diff_cmd, diff.color);
 
+  rv::cli::EvalArgs eval;
+  CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate a reward program on variables given as JSON");
+  eval_cmd->add_option("file", eval.file, "Reward program (.rv)")->required();
+  eval_cmd->add_option("-i,--input", eval.input, "JSON object or JSON lines of variables; - for stdin");
+  eval_cmd->add_option("--engine", eval.engine, "jit or interp")->check(CLI::IsMember({"jit", "interp"}));
+  eval_cmd->add_option("--opt", eval.opt, "JIT optimisation: O0 or O2")->check(CLI::IsMember({"O0", "O2"}));
+  eval_cmd->add_option("--format", eval.format, "auto, text or json")
+      ->check(CLI::IsMember({"auto", "text", "json"}));
+  eval_cmd->add_option("--nonfinite", eval.nonfinite, "Apply a non-finite policy: none, error, bound, zero")
+      ->check(CLI::IsMember({"none", "error", "bound", "zero"}));
+  eval_cmd->add_option("--bound", eval.bound, "The bound for --nonfinite bound");
+  eval_cmd->add_option("--env", eval.env, "Use this environment's schema");
+  eval_cmd->add_option("--schema", eval.schema, "Use a schema file of your own");
+  add_color_option(eval_cmd, eval.color);
+
+  rv::cli::EvalArgs compile;
+  CLI::App* compile_cmd = app.add_subcommand("compile", "Print the LLVM IR or assembly of a reward program");
+  compile_cmd->add_option("file", compile.file, "Reward program (.rv)")->required();
+  compile_cmd->add_option("--emit", compile.emit, "llvm or asm")->check(CLI::IsMember({"llvm", "asm"}));
+  compile_cmd->add_option("--opt", compile.opt, "O0 or O2")->check(CLI::IsMember({"O0", "O2"}));
+  compile_cmd->add_option("--env", compile.env, "Use this environment's schema");
+  compile_cmd->add_option("--schema", compile.schema, "Use a schema file of your own");
+  add_color_option(compile_cmd, compile.color);
+
   std::optional<std::string> code;
   CLI::App* explain_cmd = app.add_subcommand("explain", "Explain a diagnostic code (or list them)");
   explain_cmd->add_option("code", code, "A code such as RV1005");
@@ -75,6 +99,8 @@ int main(int argc, char** argv) {
   if (check_cmd->parsed()) return rv::cli::run_check(check);
   if (fmt_cmd->parsed()) return rv::cli::run_fmt(fmt);
   if (diff_cmd->parsed()) return rv::cli::run_diff(diff);
+  if (eval_cmd->parsed()) return rv::cli::run_eval(eval);
+  if (compile_cmd->parsed()) return rv::cli::run_compile(compile);
   if (explain_cmd->parsed()) return rv::cli::run_explain(code);
   if (envs_show->parsed()) return rv::cli::run_envs_show(env_name);
   if (envs_cmd->parsed()) return rv::cli::run_envs_list();

@@ -20,6 +20,7 @@ add_library(rv_compiler STATIC
   check/check_call.cpp
   lint/lint.cpp
   diff/program_diff.cpp
+  generate/random_program.cpp
   frontend.cpp)
 target_include_directories(rv_compiler PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_compiler

@@ -15,10 +15,14 @@ packages=(
   antlr4 libantlr4-runtime-dev uuid-dev
   # libraries used by the front end
   libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libdtl-dev
+  # the JIT (links the shared libLLVM-16.so)
+  llvm-16-dev
   # tests
   doctest-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
+  # benchmark baselines (/usr/bin/python3 with Debian's numpy)
+  python3-numpy
 )
 
 missing=()

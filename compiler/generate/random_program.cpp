@@ -1,0 +1,378 @@
+#include "compiler/generate/random_program.h"
+
+#include <algorithm>
+#include <random>
+
+#include "compiler/support/text.h"
+
+namespace rv {
+
+namespace {
+
+using namespace syntax;
+
+struct Var {
+  std::string name;
+  Type type;
+};
+
+ExprPtr node(decltype(Expr::node) n) {
+  auto e = std::make_unique<Expr>();
+  e->node = std::move(n);
+  return e;
+}
+
+ExprPtr float_lit(double v) {
+  std::string text = format_double(v);
+  return node(NumberLit{text, false, v, 0});
+}
+
+ExprPtr int_lit(int64_t v) {
+  ExprPtr lit = node(NumberLit{std::to_string(v < 0 ? -v : v), true, 0, v < 0 ? -v : v});
+  return v < 0 ? node(Unary{UnaryOp::Neg, std::move(lit)}) : std::move(lit);
+}
+
+ExprPtr name(const std::string& n) { return node(Name{n}); }
+
+ExprPtr call(std::string callee, std::vector<ExprPtr> args) {
+  return node(Call{std::move(callee), {}, std::move(args)});
+}
+
+std::vector<ExprPtr> list(ExprPtr a) {
+  std::vector<ExprPtr> v;
+  v.push_back(std::move(a));
+  return v;
+}
+
+std::vector<ExprPtr> list(ExprPtr a, ExprPtr b) {
+  std::vector<ExprPtr> v = list(std::move(a));
+  v.push_back(std::move(b));
+  return v;
+}
+
+const char* const kUnaryMath[] = {"exp", "expm1", "log", "log1p", "log2", "log10", "sqrt", "abs",
+                                  "sign", "tanh", "sigmoid", "softplus", "relu", "sin", "cos",
+                                  "tan", "asin", "acos", "atan", "sinh", "cosh", "floor", "ceil",
+                                  "round"};
+const char* const kBinaryMath[] = {"pow", "atan2", "hypot", "min", "max"};
+const char* const kReductions[] = {"sum", "mean", "prod", "std", "var", "norm", "min", "max"};
+const double kFloats[] = {0.0, 0.5, 1.0, 2.0, 3.25, 10.0, 0.1, 1e-300, 1e300,
+                          1.7976931348623157e308, 2.5e-3, 123.456, 709.0, 1e-5};
+const int64_t kInts[] = {0, 1, 2, 3, 7, 100, 1000000, 9223372036854775807};
+
+class Generator {
+ public:
+  Generator(const Schema& schema, uint64_t seed, const GeneratorOptions& o)
+      : schema_(schema), rng_(seed), opt_(o) {}
+
+  Program run() {
+    Program p;
+    p.name = "generated";
+    p.env = schema_.name;
+    choose_inputs(p);
+    for (int k = 0, n = pick(0, opt_.max_lets); k < n; ++k) p.body.statements.push_back(let_stmt());
+    if (chance(opt_.if_statement_probability)) p.body.statements.push_back(if_stmt());
+    for (int k = 0, n = pick(1, opt_.max_components); k < n; ++k) {
+      std::string c = fresh("c");
+      p.body.statements.push_back(stmt(ComponentStmt{c, {}, gen_float(opt_.max_depth)}));
+      scope_.push_back({c, Type::float_()});
+    }
+    if (chance(opt_.explicit_total_probability)) {
+      p.body.statements.push_back(stmt(TotalStmt{gen_float(opt_.max_depth)}));
+    }
+    return p;
+  }
+
+ private:
+  const Schema& schema_;
+  std::mt19937_64 rng_;
+  GeneratorOptions opt_;
+  std::vector<Var> scope_;
+  int counter_ = 0;
+
+  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+  template <class T, std::size_t N>
+  const T& one_of(const T (&items)[N]) { return items[static_cast<std::size_t>(pick(0, N - 1))]; }
+  std::string fresh(const char* stem) { return stem + std::to_string(counter_++); }
+
+  static Stmt stmt(decltype(Stmt::node) n) {
+    Stmt s;
+    s.node = std::move(n);
+    return s;
+  }
+
+  void choose_inputs(Program& p) {
+    std::vector<const SchemaVariable*> all;
+    for (const SchemaVariable& v : schema_.variables) all.push_back(&v);
+    for (const SchemaVariable& v : schema_.slices) all.push_back(&v);
+    std::shuffle(all.begin(), all.end(), rng_);
+    int n = pick(1, std::min<int>(opt_.max_inputs, static_cast<int>(all.size())));
+    for (int k = 0; k < n; ++k) {
+      const SchemaVariable& v = *all[static_cast<std::size_t>(k)];
+      Param param;
+      param.name = v.name;
+      param.type.base = v.type.kind == ScalarKind::Int ? "int" : v.type.kind == ScalarKind::Bool ? "bool" : "float";
+      if (v.type.is_vector()) param.type.length = std::to_string(v.type.length);
+      p.params.push_back(std::move(param));
+      scope_.push_back({v.name, v.type});
+    }
+  }
+
+  Type random_type() {
+    int r = pick(0, 99);
+    if (r < 50) return Type::float_();
+    if (r < 65) return Type::int_();
+    if (r < 80) return Type::bool_();
+    return Type::vector(vector_length());
+  }
+
+  uint32_t vector_length() {
+    std::vector<uint32_t> lengths;
+    for (const Var& v : scope_) {
+      if (v.type.is_vector()) lengths.push_back(v.type.length);
+    }
+    if (!lengths.empty() && chance(0.7)) {
+      uint32_t n = lengths[static_cast<std::size_t>(pick(0, static_cast<int>(lengths.size()) - 1))];
+      return chance(0.5) ? n : static_cast<uint32_t>(pick(1, static_cast<int>(n)));
+    }
+    return static_cast<uint32_t>(pick(1, opt_.max_literal_vector));
+  }
+
+  Stmt let_stmt() {
+    Type t = random_type();
+    std::string n = fresh("l");
+    Stmt s = stmt(LetStmt{n, {}, gen(t, opt_.max_depth)});
+    scope_.push_back({n, t});
+    return s;
+  }
+
+  // if/elif/else defining the same new names on every branch.
+  Stmt if_stmt() {
+    IfStmt s;
+    int conditions = pick(1, 2);
+    std::vector<Var> defined;
+    for (int k = 0, n = pick(1, 2); k < n; ++k) defined.push_back({fresh("b"), random_type()});
+    for (int k = 0; k < conditions; ++k) s.conditions.push_back(gen_bool(2));
+    for (int k = 0; k <= conditions; ++k) {
+      Block block;
+      std::size_t outer = scope_.size();
+      if (chance(0.5)) block.statements.push_back(let_stmt());  // branch-local
+      for (const Var& d : defined) block.statements.push_back(stmt(LetStmt{d.name, {}, gen(d.type, 3)}));
+      scope_.resize(outer);
+      if (k < conditions) s.blocks.push_back(std::move(block));
+      else s.else_block = std::move(block);
+    }
+    for (const Var& d : defined) scope_.push_back(d);
+    return stmt(std::move(s));
+  }
+
+  std::vector<const Var*> vars_of(Type t) {
+    std::vector<const Var*> out;
+    for (const Var& v : scope_) {
+      if (v.type == t) out.push_back(&v);
+    }
+    return out;
+  }
+
+  const Var* any_var(Type t) {
+    std::vector<const Var*> vs = vars_of(t);
+    return vs.empty() ? nullptr : vs[static_cast<std::size_t>(pick(0, static_cast<int>(vs.size()) - 1))];
+  }
+
+  ExprPtr gen(Type t, int depth) {
+    if (t.is_vector()) return gen_vector(t.length, depth);
+    if (t.kind == ScalarKind::Int) return gen_int(depth);
+    if (t.kind == ScalarKind::Bool) return gen_bool(depth);
+    return gen_float(depth);
+  }
+
+  ExprPtr conditional(Type t, int depth) {
+    Conditional c;
+    for (int k = 0, n = pick(1, 2); k < n; ++k) {
+      c.conditions.push_back(gen_bool(depth - 1));
+      c.values.push_back(gen(t, depth - 1));
+    }
+    c.otherwise = gen(t, depth - 1);
+    return node(std::move(c));
+  }
+
+  ExprPtr float_leaf() {
+    int r = pick(0, 9);
+    if (r < 4) {
+      if (const Var* v = any_var(Type::float_())) return name(v->name);
+    }
+    if (r < 6) {
+      for (const Var& v : scope_) {
+        if (v.type.is_vector() && chance(0.5)) {
+          int64_t n = v.type.length;
+          int64_t k = pick(0, static_cast<int>(n) - 1);
+          return node(Index{name(v.name), int_lit(chance(0.3) ? k - n : k)});
+        }
+      }
+    }
+    if (r < 7) return int_leaf();
+    if (chance(0.5)) return float_lit(one_of(kFloats));
+    return float_lit(std::round(std::uniform_real_distribution<double>(-20, 20)(rng_) * 1000) / 1000);
+  }
+
+  ExprPtr gen_float(int depth) {
+    if (depth <= 0 || chance(0.25)) return float_leaf();
+    switch (pick(0, 10)) {
+      case 0: case 1: {
+        static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div,
+                                       BinaryOp::FloorDiv, BinaryOp::Mod, BinaryOp::Pow};
+        BinaryOp op = one_of(ops);
+        ExprPtr rhs = op == BinaryOp::Pow && chance(0.4) ? int_lit(2) : gen_float(depth - 1);
+        return node(Binary{op, gen_float(depth - 1), std::move(rhs)});
+      }
+      case 2: return node(Unary{UnaryOp::Neg, gen_float(depth - 1)});
+      case 3: return call(one_of(kUnaryMath), list(gen_float(depth - 1)));
+      case 4: return call(one_of(kBinaryMath), list(gen_float(depth - 1), gen_float(depth - 1)));
+      case 5: {
+        std::vector<ExprPtr> a = list(gen_float(depth - 1), gen_float(depth - 1));
+        a.push_back(gen_float(depth - 1));
+        return call("clip", std::move(a));
+      }
+      case 6: {
+        uint32_t n = vector_length();
+        if (chance(0.2)) return call("dot", list(gen_vector(n, depth - 1), gen_vector(n, depth - 1)));
+        return call(one_of(kReductions), list(gen_vector(n, depth - 1)));
+      }
+      case 7: return conditional(Type::float_(), depth);
+      case 8: return call("float", list(chance(0.5) ? gen_bool(depth - 1) : gen_int(depth - 1)));
+      case 9: {
+        uint32_t n = vector_length();
+        return node(Index{gen_vector(n, depth - 1), int_lit(pick(0, static_cast<int>(n) - 1))});
+      }
+      default: return gen_int(depth - 1);
+    }
+  }
+
+  ExprPtr int_leaf() {
+    int r = pick(0, 9);
+    if (r < 4) {
+      if (const Var* v = any_var(Type::int_())) return name(v->name);
+    }
+    if (r < 5) {
+      for (const Var& v : scope_) {
+        if (v.type.is_vector()) return call("len", list(name(v.name)));
+      }
+    }
+    return int_lit(chance(0.8) ? pick(0, 12) : one_of(kInts));
+  }
+
+  ExprPtr gen_int(int depth) {
+    if (depth <= 0 || chance(0.3)) return int_leaf();
+    switch (pick(0, 6)) {
+      case 0: case 1: {
+        static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul,
+                                       BinaryOp::FloorDiv, BinaryOp::Mod};
+        return node(Binary{one_of(ops), gen_int(depth - 1), gen_int(depth - 1)});
+      }
+      case 2: return node(Unary{UnaryOp::Neg, gen_int(depth - 1)});
+      case 3: return call(chance(0.5) ? "abs" : "sign", list(gen_int(depth - 1)));
+      case 4: {
+        if (chance(0.5)) return call(chance(0.5) ? "min" : "max", list(gen_int(depth - 1), gen_int(depth - 1)));
+        std::vector<ExprPtr> a = list(gen_int(depth - 1), gen_int(depth - 1));
+        a.push_back(gen_int(depth - 1));
+        return call("clip", std::move(a));
+      }
+      case 5: return call("int", list(chance(0.8) ? gen_float(depth - 1) : gen_bool(depth - 1)));
+      default: return conditional(Type::int_(), depth);
+    }
+  }
+
+  ExprPtr gen_bool(int depth) {
+    if (depth <= 0 || chance(0.2)) {
+      if (const Var* v = any_var(Type::bool_()); v && chance(0.6)) return name(v->name);
+      return node(BoolLit{chance(0.5)});
+    }
+    switch (pick(0, 4)) {
+      case 0: case 1: {
+        Compare c;
+        bool bools = chance(0.15);
+        std::size_t n = chance(0.3) ? 3 : 2;
+        for (std::size_t k = 0; k < n; ++k) c.operands.push_back(bools ? gen_bool(depth - 1) : gen_float(depth - 1));
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+          c.ops.push_back(bools ? (chance(0.5) ? CompareOp::Eq : CompareOp::Ne)
+                                : static_cast<CompareOp>(pick(0, 5)));
+        }
+        return node(std::move(c));
+      }
+      case 2: return node(Binary{chance(0.5) ? BinaryOp::And : BinaryOp::Or, gen_bool(depth - 1), gen_bool(depth - 1)});
+      case 3: return node(Unary{UnaryOp::Not, gen_bool(depth - 1)});
+      default: return conditional(Type::bool_(), depth);
+    }
+  }
+
+  ExprPtr vector_leaf(uint32_t n) {
+    std::vector<const Var*> exact = vars_of(Type::vector(n));
+    if (!exact.empty() && chance(0.6)) {
+      return name(exact[static_cast<std::size_t>(pick(0, static_cast<int>(exact.size()) - 1))]->name);
+    }
+    for (const Var& v : scope_) {
+      if (v.type.is_vector() && v.type.length > n && chance(0.5)) {
+        int64_t start = pick(0, static_cast<int>(v.type.length - n));
+        return node(Slice{name(v.name), int_lit(start), int_lit(start + n)});
+      }
+    }
+    if (static_cast<int>(n) <= opt_.max_literal_vector) {
+      VectorLit lit;
+      for (uint32_t k = 0; k < n; ++k) lit.elements.push_back(float_leaf());
+      return node(std::move(lit));
+    }
+    return node(Call{"clip", {}, [&] {  // broadcast a scalar through an elementwise call
+      std::vector<ExprPtr> a;
+      a.push_back(node(Binary{BinaryOp::Mul, float_leaf(), vector_of_length(n)}));
+      a.push_back(float_lit(-1e300));
+      a.push_back(float_lit(1e300));
+      return a;
+    }()});
+  }
+
+  // A vector of length n built from an input that is at least that long.
+  ExprPtr vector_of_length(uint32_t n) {
+    for (const Var& v : scope_) {
+      if (v.type.is_vector() && v.type.length >= n) {
+        return v.type.length == n ? name(v.name)
+                                  : node(Slice{name(v.name), int_lit(0), int_lit(static_cast<int64_t>(n))});
+      }
+    }
+    VectorLit lit;
+    for (uint32_t k = 0; k < n; ++k) lit.elements.push_back(float_lit(0.0));
+    return node(std::move(lit));
+  }
+
+  ExprPtr gen_vector(uint32_t n, int depth) {
+    if (depth <= 0 || chance(0.3)) return vector_leaf(n);
+    switch (pick(0, 5)) {
+      case 0: case 1: {
+        static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div,
+                                       BinaryOp::FloorDiv, BinaryOp::Mod, BinaryOp::Pow};
+        BinaryOp op = one_of(ops);
+        int shape = pick(0, 2);  // vector op vector, vector op scalar, scalar op vector
+        ExprPtr a = shape == 2 ? gen_float(depth - 1) : gen_vector(n, depth - 1);
+        ExprPtr b = shape == 1 ? (op == BinaryOp::Pow && chance(0.5) ? int_lit(2) : gen_float(depth - 1))
+                               : gen_vector(n, depth - 1);
+        return node(Binary{op, std::move(a), std::move(b)});
+      }
+      case 2: return node(Unary{UnaryOp::Neg, gen_vector(n, depth - 1)});
+      case 3: return call(one_of(kUnaryMath), list(gen_vector(n, depth - 1)));
+      case 4: {
+        ExprPtr a = gen_vector(n, depth - 1);
+        ExprPtr b = chance(0.5) ? gen_float(depth - 1) : gen_vector(n, depth - 1);
+        return call(one_of(kBinaryMath), list(std::move(a), std::move(b)));
+      }
+      default: return conditional(Type::vector(n), depth);
+    }
+  }
+};
+
+}  // namespace
+
+syntax::Program random_program(const Schema& schema, uint64_t seed, const GeneratorOptions& options) {
+  return Generator(schema, seed, options).run();
+}
+
+}  // namespace rv

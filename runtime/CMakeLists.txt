@@ -1,0 +1,20 @@
+# What runs a checked reward program: the reference interpreter, the LLVM
+# ORC JIT (all LLVM code is in jit/codegen.cpp and jit/jit.cpp), the
+# non-finite policy and the component statistics.
+find_package(LLVM 16 REQUIRED CONFIG)
+
+add_library(rv_runtime STATIC
+  semantics.cpp
+  interp/interpreter.cpp
+  nonfinite.cpp
+  stats/component_stats.cpp
+  jit/codegen.cpp
+  jit/jit.cpp)
+target_link_libraries(rv_runtime PUBLIC rv_compiler PRIVATE LLVM nlohmann_json::nlohmann_json)
+# LLVM's headers as system headers; not `llvm-config --cxxflags` (it adds -fno-exceptions).
+target_include_directories(rv_runtime SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+separate_arguments(llvm_definitions UNIX_COMMAND "${LLVM_DEFINITIONS}")
+target_compile_options(rv_runtime PRIVATE ${llvm_definitions})
+# The interpreter is the semantic reference: no contraction into FMA.
+target_compile_options(rv_runtime PRIVATE -ffp-contract=off)
+revolvec_warnings(rv_runtime)

@@ -1,0 +1,93 @@
+// A reward program compiled to native code by LLVM's ORC JIT.
+//
+// This is what the training loop calls on every environment step, so the
+// handle is a thin wrapper over two function pointers: calls take no lock,
+// allocate nothing, and are safe from any number of threads (the code is
+// pure: it reads the slots and writes the outputs, nothing else). The
+// handle is move-only and owns its code through one ResourceTracker per
+// compiled program, shared with the process-wide compile cache: compiling
+// the same program twice (same checked form, same options) returns the same
+// code, and the code is freed when the last handle to it dies.
+//
+// No LLVM header is included here; runtime/jit/jit.cpp holds all of it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/checked/checked.h"
+
+namespace rv {
+
+enum class OptLevel { O0, O2 };
+
+struct CompileOptions {
+  OptLevel opt = OptLevel::O2;  // O0: fastest compile (checks, `revolvec eval`); O2: training
+  // Let the batch entry call libmvec's vector exp/log/sin/cos (faster, within
+  // a few ulp of libm); the step entry always calls scalar libm.
+  bool vector_math = true;
+};
+
+namespace jit {
+struct CodeBlock;  // the JIT-owned code of one program
+}
+
+class CompiledReward {
+ public:
+  using StepFn = void (*)(const double* slots, double* out);
+  using BatchFn = void (*)(const double* in, double* out, int64_t n, int64_t stride);
+
+  CompiledReward(CompiledReward&&) noexcept;
+  CompiledReward& operator=(CompiledReward&&) noexcept;
+  CompiledReward(const CompiledReward&) = delete;
+  CompiledReward& operator=(const CompiledReward&) = delete;
+  ~CompiledReward();
+
+  // out[0] = total, out[1 + k] = component k.
+  const std::vector<std::string>& output_names() const { return output_names_; }
+  std::size_t output_count() const { return output_names_.size(); }
+  uint32_t slot_count() const { return slot_count_; }
+
+  // One environment step: `slots` holds slot_count() values, `out`
+  // output_count().
+  void evaluate(const double* slots, double* out) const { step_(slots, out); }
+
+  // n environments at once, struct of arrays: slot s of environment i at
+  // in[s * stride + i], output k at out[k * stride + i]; stride >= n.
+  void evaluate_batch(const double* in, double* out, int64_t n, int64_t stride) const {
+    batch_(in, out, n, stride);
+  }
+
+  StepFn step_function() const { return step_; }
+
+ private:
+  friend CompiledReward compile_reward(const checked::Program&, const CompileOptions&);
+  CompiledReward(std::shared_ptr<jit::CodeBlock> code, std::vector<std::string> names,
+                 uint32_t slots);
+
+  std::shared_ptr<jit::CodeBlock> code_;
+  std::vector<std::string> output_names_;
+  uint32_t slot_count_ = 0;
+  StepFn step_ = nullptr;
+  BatchFn batch_ = nullptr;
+};
+
+// Compiles `program` (or returns the cached code for an identical program
+// and options). Throws std::runtime_error if LLVM fails, which is a bug.
+CompiledReward compile_reward(const checked::Program& program, const CompileOptions& options = {});
+
+// The optimised LLVM IR, or the host assembly, of a program (for
+// `revolvec compile --emit llvm|asm`).
+std::string emit_llvm_ir(const checked::Program& program, const CompileOptions& options = {});
+std::string emit_assembly(const checked::Program& program, const CompileOptions& options = {});
+
+struct JitStats {
+  std::size_t compiles = 0;    // programs compiled by LLVM
+  std::size_t cache_hits = 0;  // compile_reward calls answered from the cache
+  std::size_t live = 0;        // programs whose code is currently loaded
+};
+JitStats jit_stats();
+
+}  // namespace rv

@@ -1,0 +1,263 @@
+// The JIT driver: optimisation pipeline, ORC LLJIT instances (one per
+// optimisation level), the compile cache and the code lifetime.
+#include <llvm/Analysis/TargetLibraryInfo.h>
+#include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
+#include <llvm/ExecutionEngine/Orc/LLJIT.h>
+#include <llvm/IR/LegacyPassManager.h>
+#include <llvm/IR/Module.h>
+#include <llvm/Passes/PassBuilder.h>
+#include <llvm/Support/TargetSelect.h>
+#include <llvm/Support/raw_ostream.h>
+#include <llvm/Target/TargetMachine.h>
+
+#include <atomic>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "runtime/jit/codegen.h"
+#include "runtime/jit/compiled_reward.h"
+
+namespace rv {
+
+namespace jit {
+
+
+struct CodeBlock {
+  llvm::orc::ResourceTrackerSP tracker;
+  CompiledReward::StepFn step = nullptr;
+  CompiledReward::BatchFn batch = nullptr;
+  ~CodeBlock();
+};
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what, llvm::Error err) {
+  throw std::runtime_error("revolvec JIT: " + what + ": " + llvm::toString(std::move(err)));
+}
+
+template <class T>
+T check(llvm::Expected<T> value, const std::string& what) {
+  if (!value) fail(what, value.takeError());
+  return std::move(*value);
+}
+
+llvm::orc::JITTargetMachineBuilder host_machine(OptLevel level) {
+  llvm::orc::JITTargetMachineBuilder jtmb =
+      check(llvm::orc::JITTargetMachineBuilder::detectHost(), "detecting the host CPU");
+  jtmb.setCodeGenOptLevel(level == OptLevel::O0 ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default);
+  jtmb.getOptions().AllowFPOpFusion = llvm::FPOpFusion::Strict;  // never contract into FMA
+  return jtmb;
+}
+
+// One JIT per optimisation level, created on first use; all compiles are
+// serialised by `mutex` (they take milliseconds), calls into code are not.
+class Engine {
+ public:
+  // Never destroyed: handles in static storage may outlive any static.
+  static Engine& get() {
+    static Engine* engine = new Engine;
+    return *engine;
+  }
+
+  std::mutex mutex;
+  std::unordered_map<std::string, std::weak_ptr<CodeBlock>> cache;
+  std::atomic<std::size_t> compiles{0}, hits{0}, live{0};
+
+  llvm::orc::LLJIT& jit(OptLevel level) {
+    std::unique_ptr<llvm::orc::LLJIT>& slot = jits_[level == OptLevel::O0 ? 0 : 1];
+    if (!slot) slot = make_jit(level);
+    return *slot;
+  }
+
+  llvm::TargetMachine& machine(OptLevel level) {
+    std::unique_ptr<llvm::TargetMachine>& slot = machines_[level == OptLevel::O0 ? 0 : 1];
+    if (!slot) slot = check(host_machine(level).createTargetMachine(), "creating a target machine");
+    return *slot;
+  }
+
+  std::string next_prefix() { return "rv" + std::to_string(counter_++); }
+
+ private:
+  Engine() {
+    llvm::InitializeNativeTarget();
+    llvm::InitializeNativeTargetAsmPrinter();
+    llvm::InitializeNativeTargetAsmParser();
+  }
+
+  static std::unique_ptr<llvm::orc::LLJIT> make_jit(OptLevel level) {
+    std::unique_ptr<llvm::orc::LLJIT> j = check(
+        llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(host_machine(level)).create(),
+        "creating the JIT");
+    char prefix = j->getDataLayout().getGlobalPrefix();
+    llvm::orc::JITDylib& lib = j->getMainJITDylib();
+    lib.addGenerator(check(llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(prefix),
+                           "searching the process for libm"));
+    // glibc's vector math library, for exp/log/sin/cos in vectorised loops.
+    if (auto mvec = llvm::orc::DynamicLibrarySearchGenerator::Load("libmvec.so.1", prefix)) {
+      lib.addGenerator(std::move(*mvec));
+    } else {
+      llvm::consumeError(mvec.takeError());  // scalar calls still work
+    }
+    return j;
+  }
+
+  std::unique_ptr<llvm::orc::LLJIT> jits_[2];
+  std::unique_ptr<llvm::TargetMachine> machines_[2];
+  std::size_t counter_ = 0;
+};
+
+// The library functions the optimiser may assume: glibc's, with libmvec's
+// vector variants when `vector_math`; `pow` is withheld so that calls are
+// never rewritten (pow(2, x) to exp2(x) can differ in the last bit from the
+// interpreter).
+llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector_math) {
+  llvm::TargetLibraryInfoImpl tlii(triple);
+  if (vector_math) {
+    tlii.addVectorizableFunctionsFromVecLib(llvm::TargetLibraryInfoImpl::LIBMVEC_X86, triple);
+  }
+  tlii.setUnavailable(llvm::LibFunc_pow);
+  return tlii;
+}
+
+void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, bool vector_math) {
+  llvm::PipelineTuningOptions pto;
+  pto.LoopVectorization = level == OptLevel::O2;
+  pto.SLPVectorization = level == OptLevel::O2;
+  llvm::PassBuilder pb(&tm, pto);
+  llvm::LoopAnalysisManager lam;
+  llvm::FunctionAnalysisManager fam;
+  llvm::CGSCCAnalysisManager cgam;
+  llvm::ModuleAnalysisManager mam;
+  llvm::TargetLibraryInfoImpl tlii = library_info(tm.getTargetTriple(), vector_math);
+  fam.registerPass([&] { return llvm::TargetLibraryAnalysis(tlii); });
+  pb.registerModuleAnalyses(mam);
+  pb.registerCGSCCAnalyses(cgam);
+  pb.registerFunctionAnalyses(fam);
+  pb.registerLoopAnalyses(lam);
+  pb.crossRegisterProxies(lam, fam, cgam, mam);
+  llvm::ModulePassManager mpm = level == OptLevel::O0
+                                    ? pb.buildO0DefaultPipeline(llvm::OptimizationLevel::O0)
+                                    : pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+  mpm.run(m, mam);
+}
+
+// Builds and optimises one module of a program.
+std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext& ctx,
+                                    const std::string& prefix, Entry entry,
+                                    const CompileOptions& o) {
+  Engine& e = Engine::get();
+  llvm::TargetMachine& tm = e.machine(o.opt);
+  std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry);
+  m->setDataLayout(tm.createDataLayout());
+  m->setTargetTriple(tm.getTargetTriple().str());
+  optimise(*m, tm, o.opt, entry == Entry::Batch && o.vector_math);
+  return m;
+}
+
+std::string cache_key(const checked::Program& p, const CompileOptions& o) {
+  return std::string(o.opt == OptLevel::O0 ? "O0" : "O2") + (o.vector_math ? " mvec\n" : "\n") +
+         checked::dump(p);
+}
+
+std::shared_ptr<CodeBlock> compile_block(const checked::Program& p, const CompileOptions& o) {
+  Engine& e = Engine::get();
+  std::string prefix = e.next_prefix();
+  llvm::orc::ThreadSafeContext ctx(std::make_unique<llvm::LLVMContext>());
+  llvm::orc::LLJIT& j = e.jit(o.opt);
+  auto block = std::make_shared<CodeBlock>();
+  block->tracker = j.getMainJITDylib().createResourceTracker();
+  for (Entry entry : {Entry::Step, Entry::Batch}) {
+    std::unique_ptr<llvm::Module> m = lower(p, *ctx.getContext(), prefix, entry, o);
+    if (llvm::Error err = j.addIRModule(block->tracker, llvm::orc::ThreadSafeModule(std::move(m), ctx))) {
+      fail("adding a module", std::move(err));
+    }
+  }
+  block->step = check(j.lookup(prefix + "_step"), "looking up the step function")
+                    .toPtr<CompiledReward::StepFn>();
+  block->batch = check(j.lookup(prefix + "_batch"), "looking up the batch function")
+                     .toPtr<CompiledReward::BatchFn>();
+  ++e.compiles;
+  ++e.live;
+  return block;
+}
+
+}  // namespace
+
+CodeBlock::~CodeBlock() {
+  if (tracker) llvm::consumeError(tracker->remove());
+  --Engine::get().live;
+}
+
+}  // namespace jit
+
+// ------------------------------------------------------------------ handle
+
+CompiledReward::CompiledReward(std::shared_ptr<jit::CodeBlock> code, std::vector<std::string> names,
+                               uint32_t slots)
+    : code_(std::move(code)), output_names_(std::move(names)), slot_count_(slots),
+      step_(code_->step), batch_(code_->batch) {}
+
+CompiledReward::CompiledReward(CompiledReward&&) noexcept = default;
+CompiledReward& CompiledReward::operator=(CompiledReward&&) noexcept = default;
+
+// The last handle of a program frees its code (ORC's removal is thread-safe;
+// the cache's weak reference then expires).
+CompiledReward::~CompiledReward() = default;
+
+CompiledReward compile_reward(const checked::Program& program, const CompileOptions& options) {
+  jit::Engine& e = jit::Engine::get();
+  std::vector<std::string> names{"total"};
+  for (const checked::Component& c : program.components) names.push_back(c.name);
+  std::string key = jit::cache_key(program, options);
+  std::lock_guard<std::mutex> lock(e.mutex);
+  if (auto it = e.cache.find(key); it != e.cache.end()) {
+    if (std::shared_ptr<jit::CodeBlock> hit = it->second.lock()) {
+      ++e.hits;
+      return CompiledReward(std::move(hit), std::move(names), program.slot_count);
+    }
+  }
+  std::shared_ptr<jit::CodeBlock> block = jit::compile_block(program, options);
+  e.cache[key] = block;
+  for (auto it = e.cache.begin(); it != e.cache.end();) {  // drop entries of freed code
+    it = it->second.expired() ? e.cache.erase(it) : std::next(it);
+  }
+  return CompiledReward(std::move(block), std::move(names), program.slot_count);
+}
+
+std::string emit_llvm_ir(const checked::Program& program, const CompileOptions& options) {
+  std::lock_guard<std::mutex> lock(jit::Engine::get().mutex);
+  std::string text;
+  llvm::raw_string_ostream os(text);
+  for (jit::Entry entry : {jit::Entry::Step, jit::Entry::Batch}) {
+    llvm::LLVMContext ctx;
+    jit::lower(program, ctx, "reward", entry, options)->print(os, nullptr);
+  }
+  return os.str();
+}
+
+std::string emit_assembly(const checked::Program& program, const CompileOptions& options) {
+  std::lock_guard<std::mutex> lock(jit::Engine::get().mutex);
+  std::string out;
+  for (jit::Entry entry : {jit::Entry::Step, jit::Entry::Batch}) {
+    llvm::LLVMContext ctx;
+    std::unique_ptr<llvm::Module> m = jit::lower(program, ctx, "reward", entry, options);
+    llvm::SmallString<4096> buffer;
+    llvm::raw_svector_ostream os(buffer);
+    llvm::legacy::PassManager pm;
+    if (jit::Engine::get().machine(options.opt).addPassesToEmitFile(pm, os, nullptr,
+                                                                     llvm::CGFT_AssemblyFile)) {
+      throw std::runtime_error("revolvec JIT: the target cannot emit assembly");
+    }
+    pm.run(*m);
+    out += std::string(buffer.str());
+  }
+  return out;
+}
+
+JitStats jit_stats() {
+  jit::Engine& e = jit::Engine::get();
+  return {e.compiles.load(), e.hits.load(), e.live.load()};
+}
+
+}  // namespace rv

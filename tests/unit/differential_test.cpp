@@ -1,0 +1,135 @@
+// Differential tests of the JIT against the reference interpreter, on
+// random well-typed programs and random inputs (including 0, -0,
+// subnormals, huge values, inf and NaN): the per-step path agrees bit for
+// bit at O0 and O2; the batched path agrees within a few ulp (libmvec's
+// vector exp/log/sin/cos differ from scalar libm in the last bits).
+// REVOLVEC_DIFF_PROGRAMS sets the number of programs (default 300, for CI);
+// tools/difftest runs the long campaign.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include "compiler/syntax/printer.h"
+#include "envs/schemas.h"
+#include "runtime/interp/interpreter.h"
+#include "runtime/jit/compiled_reward.h"
+#include "tests/unit/test_support.h"
+#include "tests/unit/runtime_test_support.h"
+
+namespace rv::test {
+namespace {
+
+int program_count() {
+  const char* env = std::getenv("REVOLVEC_DIFF_PROGRAMS");
+  return env ? std::atoi(env) : 300;
+}
+
+TEST_CASE("the generator produces programs that check") {
+  for (const Schema& schema : envs::builtin_schemas().all()) {
+    for (uint64_t seed = 0; seed < 400; ++seed) {
+      FrontendResult r = check_generated(schema, seed);
+      REQUIRE_MESSAGE(r.ok(), schema.name << " seed " << seed << "\n" << r.source->text());
+    }
+  }
+}
+
+void compare_engines(const Schema& schema, uint64_t seed, std::mt19937_64& rng) {
+  FrontendResult r = check_generated(schema, seed);
+  REQUIRE(r.ok());
+  const checked::Program& p = *r.checked;
+  Interpreter interp(p);
+  CompiledReward o0 = compile_reward(p, {OptLevel::O0});
+  CompiledReward o2 = compile_reward(p, {OptLevel::O2});
+  std::size_t n = interp.output_count();
+  for (int k = 0; k < 8; ++k) {
+    std::vector<double> slots = random_slots(schema, rng);
+    std::vector<double> want(n), a(n), b(n);
+    interp.evaluate(slots, want);
+    o0.evaluate(slots.data(), a.data());
+    o2.evaluate(slots.data(), b.data());
+    for (std::size_t j = 0; j < n; ++j) {
+      INFO(schema.name << " seed " << seed << " output " << j << "\n" << r.source->text());
+      REQUIRE(same_value(want[j], a[j]));
+      REQUIRE(same_value(want[j], b[j]));
+    }
+  }
+}
+
+TEST_CASE("JIT (O0 and O2) and interpreter agree bit for bit on random programs") {
+  std::mt19937_64 rng(42);
+  int n = program_count();
+  for (const Schema& schema : envs::builtin_schemas().all()) {
+    for (int seed = 0; seed < n; ++seed) compare_engines(schema, static_cast<uint64_t>(seed), rng);
+  }
+}
+
+// Fills a struct-of-arrays batch from per-environment slot arrays.
+std::vector<double> soa(const std::vector<std::vector<double>>& envs, uint32_t slots, int stride) {
+  std::vector<double> in(static_cast<std::size_t>(slots) * stride, 0.0);
+  for (std::size_t i = 0; i < envs.size(); ++i) {
+    for (uint32_t s = 0; s < slots; ++s) in[s * stride + i] = envs[i][s];
+  }
+  return in;
+}
+
+TEST_CASE("the batched path with scalar libm agrees with the step path bit for bit") {
+  std::mt19937_64 rng(7);
+  const int n = 37, stride = 40;
+  for (const Schema& schema : envs::builtin_schemas().all()) {
+    for (uint64_t seed = 1000; seed < 1000 + 80; ++seed) {
+      FrontendResult r = check_generated(schema, seed);
+      REQUIRE(r.ok());
+      CompiledReward jit = compile_reward(*r.checked, {OptLevel::O2, false});
+      std::size_t outs = jit.output_count();
+      std::vector<std::vector<double>> envs;
+      for (int i = 0; i < n; ++i) envs.push_back(random_slots(schema, rng));
+      std::vector<double> in = soa(envs, schema.slot_count, stride), out(outs * stride);
+      jit.evaluate_batch(in.data(), out.data(), n, stride);
+      for (int i = 0; i < n; ++i) {
+        std::vector<double> one(outs);
+        jit.evaluate(envs[i].data(), one.data());
+        for (std::size_t k = 0; k < outs; ++k) {
+          REQUIRE_MESSAGE(same_value(one[k], out[k * stride + i]),
+                          schema.name << " seed " << seed << " env " << i << " output " << k);
+        }
+      }
+    }
+  }
+}
+
+// With libmvec the batch entry's exp, log, sin and cos are vector functions
+// that differ from scalar libm by at most a few ulp; measured here per
+// function over inputs across their whole useful range.
+TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
+  const char* functions[] = {"exp", "log", "sin", "cos", "sigmoid", "softplus"};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-700.0, 700.0);
+  const int n = 1024;
+  for (const char* f : functions) {
+    std::string text = std::string("reward r for driving(speed: float) {\n    component c = ") + f +
+                       "(speed)\n}\n";
+    FrontendResult r = check(text);
+    REQUIRE(r.ok());
+    CompiledReward jit = compile_reward(*r.checked);
+    std::vector<std::vector<double>> envs;
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> slots(19, 0.0);
+      double x = u(rng);
+      slots[6] = std::string(f) == "log" ? std::fabs(x) * std::pow(10.0, x / 20.0) : x / 10.0;
+      envs.push_back(slots);
+    }
+    std::vector<double> in = soa(envs, 19, n), out(2 * n);
+    jit.evaluate_batch(in.data(), out.data(), n, n);
+    uint64_t worst = 0;
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> one(2);
+      jit.evaluate(envs[i].data(), one.data());
+      worst = std::max(worst, ulp_distance(one[1], out[n + i]));
+    }
+    CAPTURE(f);
+    CHECK(worst <= 4);
+  }
+}
+
+}  // namespace
+}  // namespace rv::test

@@ -1,0 +1,83 @@
+#include "tests/unit/runtime_test_support.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "compiler/generate/random_program.h"
+#include "compiler/syntax/printer.h"
+#include "envs/schemas.h"
+
+namespace rv::test {
+
+FrontendResult check_generated(const Schema& schema, uint64_t seed) {
+  syntax::Program p = random_program(schema, seed);
+  std::string text = syntax::print_program(p);
+  SchemaLibrary lib;
+  lib.add(schema);
+  FrontendOptions options;
+  options.lint = false;
+  return check_text("generated.rv", text, lib, options);
+}
+
+namespace {
+
+double special_float(std::mt19937_64& rng) {
+  static const double values[] = {0.0,
+                                  -0.0,
+                                  std::numeric_limits<double>::denorm_min(),
+                                  -std::numeric_limits<double>::denorm_min(),
+                                  std::numeric_limits<double>::min() / 2,
+                                  std::numeric_limits<double>::min(),
+                                  std::numeric_limits<double>::max(),
+                                  -std::numeric_limits<double>::max(),
+                                  1e308,
+                                  -1e300,
+                                  std::numeric_limits<double>::infinity(),
+                                  -std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::quiet_NaN(),
+                                  1.0,
+                                  -1.0,
+                                  0.5,
+                                  709.8,
+                                  -745.2,
+                                  9.223372036854775807e18,
+                                  -9.3e18};
+  return values[rng() % (sizeof values / sizeof values[0])];
+}
+
+}  // namespace
+
+std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng) {
+  std::vector<double> slots(schema.slot_count);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (double& s : slots) {
+    int r = static_cast<int>(rng() % 10);
+    if (r < 3) s = special_float(rng);
+    else if (r < 6) s = unit(rng) * 10.0;
+    else if (r < 8) s = std::round(unit(rng) * 20.0);
+    else s = unit(rng) * std::pow(10.0, static_cast<double>(rng() % 600) - 300.0);
+  }
+  return slots;
+}
+
+bool same_value(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return true;
+  uint64_t x, y;
+  std::memcpy(&x, &a, 8);
+  std::memcpy(&y, &b, 8);
+  return x == y;
+}
+
+uint64_t ulp_distance(double a, double b) {
+  if (same_value(a, b) || a == b) return 0;
+  if (std::isnan(a) || std::isnan(b) || std::signbit(a) != std::signbit(b)) {
+    return std::numeric_limits<uint64_t>::max();
+  }
+  int64_t x, y;
+  std::memcpy(&x, &a, 8);
+  std::memcpy(&y, &b, 8);
+  return static_cast<uint64_t>(x > y ? x - y : y - x);
+}
+
+}  // namespace rv::test

@@ -1,0 +1,30 @@
+// Helpers for the runtime tests: checking generated programs, random
+// environment inputs with the awkward values (zeros of both signs,
+// subnormals, huge values, infinities, NaN), and comparing outputs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "compiler/checked/checked.h"
+#include "compiler/frontend.h"
+#include "compiler/schema/schema.h"
+
+namespace rv::test {
+
+// Prints a generated program and runs the front end on the text.
+FrontendResult check_generated(const Schema& schema, uint64_t seed);
+
+// One random slot array for `schema`, with special values mixed in.
+std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng);
+
+// Equal bits, or both NaN.
+bool same_value(double a, double b);
+
+// Distance in units in the last place (both finite), huge when signs differ.
+uint64_t ulp_distance(double a, double b);
+
+}  // namespace rv::test
