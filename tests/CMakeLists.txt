@@ -12,7 +12,9 @@ add_executable(rv_tests
   unit/hostile_input_test.cpp
   unit/docs_test.cpp
   unit/runtime_test_support.cpp
-  unit/differential_test.cpp)
+  unit/differential_test.cpp
+  unit/paper_rewards_test.cpp
+  unit/runtime_test.cpp)
 target_link_libraries(rv_tests PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json doctest::doctest)
 target_compile_definitions(rv_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_tests)

@@ -85,6 +85,39 @@ const char* kind_name(LocalKind k) {
 
 }  // namespace
 
+ExprPtr clone(const Expr& e) {
+  auto c = std::make_unique<Expr>();
+  c->op = e.op;
+  c->type = e.type;
+  c->span = e.span;
+  c->fvalue = e.fvalue;
+  c->ivalue = e.ivalue;
+  c->bvalue = e.bvalue;
+  c->slot = e.slot;
+  c->local = e.local;
+  c->start = e.start;
+  c->builtin = e.builtin;
+  for (const ExprPtr& a : e.args) c->args.push_back(clone(*a));
+  return c;
+}
+
+Program clone(const Program& p) {
+  Program c;
+  c.name = p.name;
+  c.env = p.env;
+  c.slot_count = p.slot_count;
+  c.inputs = p.inputs;
+  for (const Local& l : p.locals) {
+    c.locals.push_back(Local{l.name, l.kind, l.value ? clone(*l.value) : nullptr, l.span,
+                             l.read_at_compile_time});
+  }
+  c.components = p.components;
+  c.total = p.total ? clone(*p.total) : nullptr;
+  c.total_is_sum = p.total_is_sum;
+  c.total_span = p.total_span;
+  return c;
+}
+
 std::string dump(const Expr& expr) {
   std::string out;
   dump_expr(expr, out);

@@ -104,4 +104,8 @@ struct Program {
 std::string dump(const Program& program);
 std::string dump(const Expr& expr);
 
+// Deep copies (expressions are held by unique_ptr).
+ExprPtr clone(const Expr& expr);
+Program clone(const Program& program);
+
 }  // namespace rv::checked

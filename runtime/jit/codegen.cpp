@@ -33,10 +33,34 @@ bool is_view(const Expr& e) {
   return e.op == Op::Slice && is_view(*e.args[0]);
 }
 
+// True when evaluating `e` calls libm or loops over a vector: worth a branch
+// rather than computing both arms of a select.
+bool expensive(const Expr& e) {
+  if (e.op == Op::Call) {
+    switch (e.builtin) {
+      case BuiltinId::Abs: case BuiltinId::Sign: case BuiltinId::Min: case BuiltinId::Max:
+      case BuiltinId::Clip: case BuiltinId::Relu: case BuiltinId::Floor: case BuiltinId::Ceil:
+      case BuiltinId::Round: case BuiltinId::ToFloat: case BuiltinId::ToInt: case BuiltinId::Sqrt:
+        break;
+      default:
+        return true;
+    }
+  }
+  if (e.op == Op::Pow && !sem::exponent_is_two(*e.args[1])) return true;
+  if (e.op == Op::Mod && e.type.kind == ScalarKind::Float) return true;  // fmod
+  for (const checked::ExprPtr& a : e.args) {
+    if (expensive(*a)) return true;
+  }
+  return false;
+}
+
 class BodyEmitter {
  public:
-  BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p)
-      : m_(m), ctx_(m.getContext()), b_(ctx_), fn_(fn), program_(p),
+  // `branch_selects`: scalar selects with an expensive arm become branches
+  // (the step entry; the batch entry keeps selects so that its loop can be
+  // vectorised). Either way both arms mean the same: expressions are pure.
+  BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p, bool branch_selects)
+      : m_(m), ctx_(m.getContext()), b_(ctx_), fn_(fn), program_(p), branch_selects_(branch_selects),
         f64_(llvm::Type::getDoubleTy(ctx_)), i64_(llvm::Type::getInt64Ty(ctx_)),
         i1_(llvm::Type::getInt1Ty(ctx_)) {
     auto* entry = llvm::BasicBlock::Create(ctx_, "entry", fn_);
@@ -62,6 +86,7 @@ class BodyEmitter {
   llvm::IRBuilder<> b_;
   llvm::Function* fn_;
   const checked::Program& program_;
+  bool branch_selects_;
   llvm::Type* f64_;
   llvm::Type* i64_;
   llvm::Type* i1_;
@@ -294,6 +319,7 @@ class BodyEmitter {
       case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
         return compare(e);
       case Op::Select: {
+        if (branch_selects_ && (expensive(*e.args[1]) || expensive(*e.args[2]))) return branch(e);
         Value* c = scalar(*e.args[0]);
         Value* a = scalar(*e.args[1]);
         Value* d = scalar(*e.args[2]);
@@ -307,6 +333,28 @@ class BodyEmitter {
       case Op::IntToFloat: return b_.CreateSIToFP(scalar(*e.args[0]), f64_);
       default: return arithmetic(e);
     }
+  }
+
+  // A select as control flow: only the arm that is taken is computed.
+  Value* branch(const Expr& e) {
+    Value* c = scalar(*e.args[0]);
+    auto* then_bb = llvm::BasicBlock::Create(ctx_, "then", fn_);
+    auto* else_bb = llvm::BasicBlock::Create(ctx_, "else", fn_);
+    auto* join = llvm::BasicBlock::Create(ctx_, "join", fn_);
+    b_.CreateCondBr(c, then_bb, else_bb);
+    b_.SetInsertPoint(then_bb);
+    Value* a = scalar(*e.args[1]);
+    llvm::BasicBlock* a_end = b_.GetInsertBlock();
+    b_.CreateBr(join);
+    b_.SetInsertPoint(else_bb);
+    Value* d = scalar(*e.args[2]);
+    llvm::BasicBlock* d_end = b_.GetInsertBlock();
+    b_.CreateBr(join);
+    b_.SetInsertPoint(join);
+    llvm::PHINode* phi = b_.CreatePHI(a->getType(), 2);
+    phi->addIncoming(a, a_end);
+    phi->addIncoming(d, d_end);
+    return phi;
   }
 
   // Bool slots are true when nonzero (NaN included); int slots saturate.
@@ -537,7 +585,7 @@ std::unique_ptr<llvm::Module> build_module(const checked::Program& program,
   llvm::Type* ptr = llvm::PointerType::getUnqual(context);
   llvm::Function* body = declare(*m, prefix + "_body", {ptr, ptr, llvm::Type::getInt64Ty(context)}, true);
   body->addFnAttr(llvm::Attribute::AlwaysInline);
-  BodyEmitter(*m, body, program).emit();
+  BodyEmitter(*m, body, program, entry == Entry::Step).emit();
   if (entry == Entry::Step) {
     emit_step(*m, body, prefix);
   } else {

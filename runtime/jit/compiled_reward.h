@@ -55,10 +55,9 @@ class CompiledReward {
   void evaluate(const double* slots, double* out) const { step_(slots, out); }
 
   // n environments at once, struct of arrays: slot s of environment i at
-  // in[s * stride + i], output k at out[k * stride + i]; stride >= n.
-  void evaluate_batch(const double* in, double* out, int64_t n, int64_t stride) const {
-    batch_(in, out, n, stride);
-  }
+  // in[s * stride + i], output k at out[k * stride + i]; stride >= n. The
+  // batch entry is compiled on the first call (thread-safe).
+  void evaluate_batch(const double* in, double* out, int64_t n, int64_t stride) const;
 
   StepFn step_function() const { return step_; }
 
@@ -71,7 +70,6 @@ class CompiledReward {
   std::vector<std::string> output_names_;
   uint32_t slot_count_ = 0;
   StepFn step_ = nullptr;
-  BatchFn batch_ = nullptr;
 };
 
 // Compiles `program` (or returns the cached code for an identical program

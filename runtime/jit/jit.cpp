@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -23,10 +24,19 @@ namespace rv {
 namespace jit {
 
 
+// One program's code. The step entry is compiled with the block; the batch
+// entry (a vectorised loop that costs several times more to compile) on the
+// first batched call, from a copy of the program kept until then.
 struct CodeBlock {
   llvm::orc::ResourceTrackerSP tracker;
+  std::string prefix;
+  CompileOptions options;
   CompiledReward::StepFn step = nullptr;
+  std::once_flag batch_once;
   CompiledReward::BatchFn batch = nullptr;
+  std::optional<checked::Program> program;  // until the batch entry exists
+
+  CompiledReward::BatchFn batch_function();
   ~CodeBlock();
 };
 
@@ -120,10 +130,15 @@ llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector
   return tlii;
 }
 
-void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, bool vector_math) {
+// The step module is straight-line code: the vectorisers would only cost
+// compile time there; the batch module's loop over environments is what
+// they are for.
+void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry entry,
+              bool vector_math) {
+  bool vectorise = entry == Entry::Batch && level == OptLevel::O2;
   llvm::PipelineTuningOptions pto;
-  pto.LoopVectorization = level == OptLevel::O2;
-  pto.SLPVectorization = level == OptLevel::O2;
+  pto.LoopVectorization = vectorise;
+  pto.SLPVectorization = vectorise;
   llvm::PassBuilder pb(&tm, pto);
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
@@ -151,7 +166,7 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
   std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
-  optimise(*m, tm, o.opt, entry == Entry::Batch && o.vector_math);
+  optimise(*m, tm, o.opt, entry, entry == Entry::Batch && o.vector_math);
   return m;
 }
 
@@ -160,29 +175,41 @@ std::string cache_key(const checked::Program& p, const CompileOptions& o) {
          checked::dump(p);
 }
 
+// Compiles one entry of a program into the block's resource tracker.
+llvm::orc::ExecutorAddr add_entry(CodeBlock& block, const checked::Program& p, Entry entry) {
+  llvm::orc::LLJIT& j = Engine::get().jit(block.options.opt);
+  llvm::orc::ThreadSafeContext ctx(std::make_unique<llvm::LLVMContext>());
+  std::unique_ptr<llvm::Module> m = lower(p, *ctx.getContext(), block.prefix, entry, block.options);
+  if (llvm::Error err = j.addIRModule(block.tracker, llvm::orc::ThreadSafeModule(std::move(m), ctx))) {
+    fail("adding a module", std::move(err));
+  }
+  std::string name = block.prefix + (entry == Entry::Step ? "_step" : "_batch");
+  return check(j.lookup(name), "looking up " + name);
+}
+
 std::shared_ptr<CodeBlock> compile_block(const checked::Program& p, const CompileOptions& o) {
   Engine& e = Engine::get();
-  std::string prefix = e.next_prefix();
-  llvm::orc::ThreadSafeContext ctx(std::make_unique<llvm::LLVMContext>());
-  llvm::orc::LLJIT& j = e.jit(o.opt);
   auto block = std::make_shared<CodeBlock>();
-  block->tracker = j.getMainJITDylib().createResourceTracker();
-  for (Entry entry : {Entry::Step, Entry::Batch}) {
-    std::unique_ptr<llvm::Module> m = lower(p, *ctx.getContext(), prefix, entry, o);
-    if (llvm::Error err = j.addIRModule(block->tracker, llvm::orc::ThreadSafeModule(std::move(m), ctx))) {
-      fail("adding a module", std::move(err));
-    }
-  }
-  block->step = check(j.lookup(prefix + "_step"), "looking up the step function")
-                    .toPtr<CompiledReward::StepFn>();
-  block->batch = check(j.lookup(prefix + "_batch"), "looking up the batch function")
-                     .toPtr<CompiledReward::BatchFn>();
+  block->prefix = e.next_prefix();
+  block->options = o;
+  block->tracker = e.jit(o.opt).getMainJITDylib().createResourceTracker();
+  block->step = add_entry(*block, p, Entry::Step).toPtr<CompiledReward::StepFn>();
+  block->program = checked::clone(p);
   ++e.compiles;
   ++e.live;
   return block;
 }
 
 }  // namespace
+
+CompiledReward::BatchFn CodeBlock::batch_function() {
+  std::call_once(batch_once, [this] {
+    std::lock_guard<std::mutex> lock(Engine::get().mutex);
+    batch = add_entry(*this, *program, Entry::Batch).toPtr<CompiledReward::BatchFn>();
+    program.reset();
+  });
+  return batch;
+}
 
 CodeBlock::~CodeBlock() {
   if (tracker) llvm::consumeError(tracker->remove());
@@ -196,7 +223,11 @@ CodeBlock::~CodeBlock() {
 CompiledReward::CompiledReward(std::shared_ptr<jit::CodeBlock> code, std::vector<std::string> names,
                                uint32_t slots)
     : code_(std::move(code)), output_names_(std::move(names)), slot_count_(slots),
-      step_(code_->step), batch_(code_->batch) {}
+      step_(code_->step) {}
+
+void CompiledReward::evaluate_batch(const double* in, double* out, int64_t n, int64_t stride) const {
+  code_->batch_function()(in, out, n, stride);
+}
 
 CompiledReward::CompiledReward(CompiledReward&&) noexcept = default;
 CompiledReward& CompiledReward::operator=(CompiledReward&&) noexcept = default;

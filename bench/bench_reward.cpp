@@ -1,0 +1,170 @@
+// Per-step reward cost: the JIT (O0, O2) against the same reward written by
+// hand in C++ and against the reference interpreter, the batched entry at
+// N = 1, 64, 1024, and compile latency from source text to callable. With
+// `--python FILE` (written by bench/reward_python.py) the tables gain the
+// Python/numpy columns of the paper's method. Medians of repeated runs;
+// bench/run.sh runs everything in one go.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "bench/handwritten_rewards.h"
+#include "compiler/frontend.h"
+#include "envs/schemas.h"
+#include "runtime/interp/interpreter.h"
+#include "runtime/jit/compiled_reward.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Reward {
+  const char* file;
+  const char* label;
+  void (*handwritten)(const double*, double*);
+};
+
+const Reward kRewards[] = {
+    {"box13_revolve_driving", "driving (box 13)", rv::bench::box13_handwritten},
+    {"box15_revolve_humanoid", "humanoid (box 15)", rv::bench::box15_handwritten},
+    {"box17_revolve_door", "door (box 17)", rv::bench::box17_handwritten},
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// 1024 plausible states of the environment (values as the simulators produce).
+std::vector<std::vector<double>> inputs(const rv::Schema& schema, std::mt19937_64& rng) {
+  std::vector<std::vector<double>> out;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 1024; ++i) {
+    std::vector<double> s(schema.slot_count);
+    for (double& x : s) x = u(rng) * 2.0 - 1.0;
+    if (schema.name == "driving") {
+      s[6] = u(rng) * 15.0;
+      s[7] = u(rng) < 0.1 ? 1.0 : 0.0;
+      s[8] = u(rng) * 3.0;
+    } else if (schema.name == "humanoid") {
+      s[0] = 0.8 + u(rng) * 1.4;
+    } else {
+      s[28] = u(rng) * 1.6;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+template <class F>
+double median_ns_per_call(F call, int calls) {
+  std::vector<double> samples;
+  for (int rep = 0; rep < 15; ++rep) {
+    auto t0 = Clock::now();
+    for (int i = 0; i < calls; ++i) call(i);
+    samples.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / calls);
+  }
+  std::sort(samples.begin(), samples.end());
+  return samples[samples.size() / 2];
+}
+
+double per_call(const std::vector<std::vector<double>>& in, void (*fn)(const double*, double*)) {
+  double out[16];
+  double sink = 0;
+  double ns = median_ns_per_call([&](int i) { fn(in[i & 1023].data(), out); sink += out[0]; }, 200000);
+  if (sink == 12345.678) std::puts("");  // keeps the calls alive
+  return ns;
+}
+
+double per_call_interp(const std::vector<std::vector<double>>& in, const rv::Interpreter& interp) {
+  std::vector<double> out(interp.output_count());
+  return median_ns_per_call([&](int i) { interp.evaluate(in[i & 1023], out); }, 20000);
+}
+
+double per_env_batched(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r, int n) {
+  uint32_t slots = r.slot_count();
+  std::vector<double> soa(static_cast<std::size_t>(slots) * n), out(r.output_count() * n);
+  for (int i = 0; i < n; ++i) {
+    for (uint32_t s = 0; s < slots; ++s) soa[s * n + i] = in[i][s];
+  }
+  int calls = std::max(1, 2000000 / std::max(n, 16) / 8);
+  return median_ns_per_call([&](int) { r.evaluate_batch(soa.data(), out.data(), n, n); }, calls) / n;
+}
+
+struct Latency {
+  double p50_ms, p95_ms;
+};
+
+// Source text to callable: parse, check, lower, JIT. Each round renames the
+// program, which changes its checked form and so defeats the compile cache.
+Latency compile_latency(const std::string& text, rv::OptLevel level, int count) {
+  std::vector<double> ms;
+  for (int k = 0; k < count; ++k) {
+    auto t0 = Clock::now();
+    rv::FrontendOptions fo;
+    fo.lint = false;
+    rv::FrontendResult r = rv::check_text("b.rv", text, rv::envs::builtin_schemas(), fo);
+    rv::checked::Program p = std::move(*r.checked);
+    p.name += std::to_string(k) + (level == rv::OptLevel::O0 ? "a" : "b");
+    rv::CompiledReward c = rv::compile_reward(p, {level});
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * static_cast<double>(ms.size() - 1))]};
+}
+
+std::string cell(const nlohmann::json& py, const std::string& reward, const std::string& key) {
+  if (py.is_null() || !py.contains(reward) || !py[reward].contains(key)) return "-";
+  return fmt::format("{:.0f}", py[reward][key].get<double>());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir = "examples/paper";
+  nlohmann::json py;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::string(argv[i]) == "--python") py = nlohmann::json::parse(read(argv[i + 1]));
+    if (std::string(argv[i]) == "--examples") dir = argv[i + 1];
+  }
+  std::mt19937_64 rng(1);
+  std::printf("### ns per call (one environment step)\n\n");
+  std::printf("| reward | hand-written C++ -O2 | JIT O2 | JIT O0 | interpreter | Python/numpy | JIT O2 / C++ | Python / JIT O2 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::string batched_rows, latency_rows;
+  for (const Reward& rw : kRewards) {
+    std::string text = read(dir + "/" + rw.file + ".rv");
+    rv::FrontendResult r = rv::check_text(rw.file, text, rv::envs::builtin_schemas());
+    const rv::checked::Program& p = *r.checked;
+    auto in = inputs(*rv::envs::builtin_schemas().find(p.env), rng);
+    rv::CompiledReward o2 = rv::compile_reward(p, {rv::OptLevel::O2});
+    rv::CompiledReward o0 = rv::compile_reward(p, {rv::OptLevel::O0});
+    rv::Interpreter interp(p);
+    double hand = per_call(in, rw.handwritten), jit2 = per_call(in, o2.step_function());
+    double jit0 = per_call(in, o0.step_function()), it = per_call_interp(in, interp);
+    std::string pyc = cell(py, rw.file, "per_call_ns");
+    std::string ratio = pyc == "-" ? "-" : fmt::format("{:.0f}x", py[rw.file]["per_call_ns"].get<double>() / jit2);
+    std::printf("| %s | %.1f | %.1f | %.1f | %.0f | %s | %.2f | %s |\n", rw.label, hand, jit2, jit0, it,
+                pyc.c_str(), jit2 / hand, ratio.c_str());
+    batched_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {} | {} |\n", rw.label,
+                                per_env_batched(in, o2, 1), per_env_batched(in, o2, 64),
+                                per_env_batched(in, o2, 1024), cell(py, rw.file, "batched_64_ns"),
+                                cell(py, rw.file, "batched_1024_ns"));
+    Latency l0 = compile_latency(text, rv::OptLevel::O0, 60), l2 = compile_latency(text, rv::OptLevel::O2, 60);
+    latency_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", rw.label, l0.p50_ms,
+                                l0.p95_ms, l2.p50_ms, l2.p95_ms);
+  }
+  std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, libmvec)\n\n");
+  std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
+              batched_rows.c_str());
+  std::printf("\n### compile latency, source text to callable (ms, after the first compile)\n\n");
+  std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 |\n|---|---|---|---|---|\n%s", latency_rows.c_str());
+  return 0;
+}
