@@ -75,12 +75,33 @@ double median_ns_per_call(F call, int calls) {
   return samples[samples.size() / 2];
 }
 
-double per_call(const std::vector<std::vector<double>>& in, void (*fn)(const double*, double*)) {
+using StepFn = void (*)(const double*, double*);
+
+// Median ns per call of each function, measured in alternation (rep by rep)
+// so that all of them see the same machine load.
+std::vector<double> per_call(const std::vector<std::vector<double>>& in, const std::vector<StepFn>& fns) {
+  std::vector<std::vector<double>> samples(fns.size());
   double out[16];
   double sink = 0;
-  double ns = median_ns_per_call([&](int i) { fn(in[i & 1023].data(), out); sink += out[0]; }, 200000);
+  const int calls = 200000;
+  for (int rep = 0; rep < 21; ++rep) {
+    for (std::size_t f = 0; f < fns.size(); ++f) {
+      StepFn fn = fns[f];
+      auto t0 = Clock::now();
+      for (int i = 0; i < calls; ++i) {
+        fn(in[i & 1023].data(), out);
+        sink += out[0];
+      }
+      samples[f].push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / calls);
+    }
+  }
   if (sink == 12345.678) std::puts("");  // keeps the calls alive
-  return ns;
+  std::vector<double> medians;
+  for (std::vector<double>& s : samples) {
+    std::sort(s.begin(), s.end());
+    medians.push_back(s[s.size() / 2]);
+  }
+  return medians;
 }
 
 double per_call_interp(const std::vector<std::vector<double>>& in, const rv::Interpreter& interp) {
@@ -147,8 +168,8 @@ int main(int argc, char** argv) {
     rv::CompiledReward o2 = rv::compile_reward(p, {rv::OptLevel::O2});
     rv::CompiledReward o0 = rv::compile_reward(p, {rv::OptLevel::O0});
     rv::Interpreter interp(p);
-    double hand = per_call(in, rw.handwritten), jit2 = per_call(in, o2.step_function());
-    double jit0 = per_call(in, o0.step_function()), it = per_call_interp(in, interp);
+    std::vector<double> ns = per_call(in, {rw.handwritten, o2.step_function(), o0.step_function()});
+    double hand = ns[0], jit2 = ns[1], jit0 = ns[2], it = per_call_interp(in, interp);
     std::string pyc = cell(py, rw.file, "per_call_ns");
     std::string ratio = pyc == "-" ? "-" : fmt::format("{:.0f}x", py[rw.file]["per_call_ns"].get<double>() / jit2);
     std::printf("| %s | %.1f | %.1f | %.1f | %.0f | %s | %.2f | %s |\n", rw.label, hand, jit2, jit0, it,

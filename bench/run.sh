@@ -12,9 +12,21 @@ echo "## Front end: text to checked program"
 echo
 "$build/bench/bench_frontend" examples/paper "${1:-2000}"
 echo
-if [ -x /usr/bin/python3 ]; then
+if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
   read -r p50 p95 < <(/usr/bin/python3 bench/python_compile.py "${1:-2000}")
   echo "Python baseline, box 13: compile() + define the function, which checks nothing: p50 ${p50} us, p95 ${p95} us"
 else
-  echo "Python baseline skipped: no /usr/bin/python3"
+  echo "Python baseline skipped: /usr/bin/python3 has no numpy"
 fi
+echo
+echo "## Reward programs: cost per step, batched, compile latency"
+echo
+pyjson="$(mktemp)"
+if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
+  /usr/bin/python3 bench/reward_python.py > "$pyjson"
+  "$build/bench/bench_reward" --python "$pyjson"
+else
+  echo "(Python/numpy columns skipped: /usr/bin/python3 has no numpy)"
+  "$build/bench/bench_reward"
+fi
+rm -f "$pyjson"

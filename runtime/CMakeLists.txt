@@ -8,6 +8,7 @@ add_library(rv_runtime STATIC
   interp/interpreter.cpp
   nonfinite.cpp
   stats/component_stats.cpp
+  reward_evaluator.cpp
   jit/codegen.cpp
   jit/jit.cpp)
 target_link_libraries(rv_runtime PUBLIC rv_compiler PRIVATE LLVM nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@
 // "both NaN" rather than bits.
 #pragma once
 
+#include <math.h>  // roundeven
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -34,7 +36,7 @@ inline double relu(double x) { return max(x, 0.0); }
 inline double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 // log(1 + exp(x)) without overflow: max(x, 0) + log1p(exp(-|x|)).
 inline double softplus(double x) { return max(x, 0.0) + std::log1p(std::exp(-std::fabs(x))); }
-inline double round_even(double x) { return __builtin_roundeven(x); }
+inline double round_even(double x) { return ::roundeven(x); }  // glibc, C23
 
 // Python's float `%`: the result has the sign of the divisor (NaN for b == 0).
 inline double mod(double a, double b) {

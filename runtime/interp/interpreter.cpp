@@ -149,8 +149,11 @@ class Evaluator {
       case Op::Local: return locals_[e.local];
       case Op::Neg: return negate(eval(*e.args[0]));
       case Op::Not: return Value::of_bool(!eval(*e.args[0]).b);
-      case Op::And: return Value::of_bool(eval(*e.args[0]).b & eval(*e.args[1]).b);
-      case Op::Or: return Value::of_bool(eval(*e.args[0]).b | eval(*e.args[1]).b);
+      case Op::And: case Op::Or: {  // both operands are evaluated, as in the JIT
+        bool a = eval(*e.args[0]).b;
+        bool b = eval(*e.args[1]).b;
+        return Value::of_bool(e.op == Op::And ? (a && b) : (a || b));
+      }
       case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
         return compare(e);
       case Op::Select: {

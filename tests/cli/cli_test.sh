@@ -84,6 +84,42 @@ expect 1 "diff --format json" -- "$rv" diff --format json "$ex/box14_revolve_aut
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert [c["name"] for c in d["components"] if c["change"]!="unchanged"]==["smooth_driving_bonus"]' "$tmp/out" || fails=$((fails + 1))
 expect 2 "diff with a broken program" -- "$rv" diff "$tmp/broken.rv" "$ex/box13_revolve_driving.rv"
 
+# eval and compile
+printf '{"speed": 9.5, "collision": false, "min_pos": 0.2, "action_list": [0.1, 0.12, 0.1, 0.05]}' > "$tmp/vars.json"
+expect 0 "eval with the JIT" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.json"
+contains out "total = 1.0" "eval prints the total"
+contains out "  speed_reward = 1.6947826703147382" "eval prints the components"
+cp "$tmp/out" "$tmp/jit.out"
+expect 0 "eval with the interpreter" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.json" --engine interp
+cmp -s "$tmp/out" "$tmp/jit.out" || { echo "FAIL: interp and jit print different values"; fails=$((fails + 1)); }
+printf '{"speed": 1.0, "collision": true, "min_pos": 0, "action_list": [0,0,0,0]}\n{"speed": 9.0, "collision": false, "min_pos": "nan", "action_list": [0,0,0,0]}\n' > "$tmp/vars.jsonl"
+expect 0 "eval on JSON lines" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.jsonl"
+/usr/bin/python3 - "$tmp/out" <<'PY' || fails=$((fails + 1))
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+assert len(lines) == 2, lines
+assert lines[0]["total"] == -1.0 and lines[0]["components"]["collision_penalty"] == -100.0, lines[0]
+assert lines[1]["components"]["position_reward"] == "nan" and lines[1]["total"] == "nan", lines[1]
+PY
+expect 1 "eval --nonfinite error on a NaN" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.jsonl" --nonfinite error
+contains err "is nan" "non-finite message"
+expect 0 "eval --nonfinite zero" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.jsonl" --nonfinite zero
+printf '{"speed": 9.5}' > "$tmp/partial.json"
+expect 2 "eval with a missing input" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/partial.json"
+contains err "reads \`collision\`, which is missing" "missing input message"
+printf '{"speed": 9.5, "collision": false, "min_pos": 0, "action_list": [0, 0], "warp": 1}' > "$tmp/bad.json"
+expect 2 "eval with a wrong array length" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/bad.json"
+printf 'not json' > "$tmp/garbage.json"
+expect 2 "eval with malformed JSON" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/garbage.json"
+printf '{"observation": [1.5]}' > "$tmp/slice.json"
+expect 0 "eval fills named slices and pads nothing silently" -- "$rv" eval "$ex/expert_humanoid.rv" --input <(printf '{"x_velocity": 2.0, "torso_z": 1.4, "action": [0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0]}')
+contains out "total = 21.25" "expert humanoid at 2 m/s"
+expect 1 "eval of a program with errors" -- "$rv" eval tests/golden/fail/RV1005_unknown_name.rv --input "$tmp/vars.json"
+expect 0 "compile --emit llvm" -- "$rv" compile "$ex/box13_revolve_driving.rv"
+contains out "define void @reward_step" "LLVM IR"
+expect 0 "compile --emit asm --opt O0" -- "$rv" compile "$ex/box15_revolve_humanoid.rv" --emit asm --opt O0
+contains out "reward_step:" "assembly"
+
 # reference commands
 expect 0 "explain a code" -- "$rv" explain rv1005
 contains out "RV1005 (error): unknown name" "explain text"

@@ -13,6 +13,7 @@
 #include "runtime/interp/interpreter.h"
 #include "runtime/jit/compiled_reward.h"
 #include "runtime/nonfinite.h"
+#include "runtime/reward_evaluator.h"
 #include "runtime/stats/component_stats.h"
 #include "tests/unit/runtime_test_support.h"
 #include "tests/unit/test_support.h"
@@ -239,6 +240,33 @@ TEST_CASE("compiling and freeing 10,000 programs keeps memory flat") {
   MESSAGE("resident after 1000 cycles: " << warm << " kB, after 10000: " << after << " kB");
   CHECK(jit_stats().live == live);
   CHECK(after < warm + 16 * 1024);  // under 2 kB per cycle for 9000 cycles
+}
+
+}  // namespace
+}  // namespace rv::test
+
+namespace rv::test {
+namespace {
+
+TEST_CASE("a reward evaluator applies the policy, counts, and records statistics") {
+  FrontendResult r = check("reward r for driving(speed: float) {\n    component a = 1.0 / speed\n"
+                           "    component b = speed\n}\n");
+  REQUIRE(r.ok());
+  CompiledReward c = compile_reward(*r.checked);
+  RewardEvaluator eval(c, {NonFinitePolicy::Bound, 100.0}, 1);
+  std::vector<double> slots(19, 0.0);
+  slots[6] = 0.0;  // 1 / 0 = inf: replaced by the bound, and so is the total
+  CHECK(eval.step(slots) == 100.0);
+  CHECK(eval.outputs()[1] == 100.0);
+  slots[6] = 2.0;
+  CHECK(eval.step(slots) == 2.5);
+  eval.end_episode();
+  CHECK(eval.nonfinite_replacements() == 2);
+  CHECK(eval.nonfinite_counts()[1].pos_inf == 1);
+  CHECK(eval.stats().episodes().size() == 1);
+  CHECK(eval.stats().run()[2].max == 2.0);
+  CHECK(eval.stats().checkpoints().size() == 1);
+  CHECK_THROWS_AS(eval.step(std::vector<double>(3)), std::invalid_argument);
 }
 
 }  // namespace
