@@ -1,8 +1,12 @@
-# Environment data compiled into the binary: the schema of every
-# environment (more of each environment arrives with the environments).
+# The environments. rv_envs holds only the schemas (the front end and the
+# fuzzer need nothing else); rv_environments holds the simulators, the
+# registry, fitness functions and trajectories; rv_render draws them.
+set(env_names driving humanoid door loop)
 set(schema_files "")
-foreach(env driving humanoid door)
+set(expert_files "")
+foreach(env ${env_names})
   list(APPEND schema_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/schema.toml")
+  list(APPEND expert_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/expert.rv")
 endforeach()
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp"
   NAMESPACE rv::envs FUNCTION embedded_schemas FILES ${schema_files})
@@ -10,3 +14,23 @@ revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp"
 add_library(rv_envs STATIC schemas.cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp")
 target_link_libraries(rv_envs PUBLIC rv_compiler)
 revolvec_warnings(rv_envs)
+
+if(REVOLVEC_FUZZ)
+  return()
+endif()
+
+revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
+  NAMESPACE rv::envs FUNCTION embedded_experts FILES ${expert_files})
+
+add_library(rv_environments STATIC
+  core/env.cpp
+  core/fitness.cpp
+  driving/road_map.cpp
+  driving/traffic.cpp
+  driving/driving_env.cpp
+  driving/scripted_driver.cpp
+  registry.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp")
+target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt)
+revolvec_warnings(rv_environments)

@@ -18,3 +18,15 @@ revolvec_warnings(rv_tests)
 add_test(NAME unit_and_golden COMMAND rv_tests)
 add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:revolvec>
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The environments: model facts, layouts, determinism, termination, fitness
+# functions, expert rewards, trajectories and rendering (tests/env/).
+add_executable(rv_env_tests
+  env/main.cpp
+  env/core_test.cpp
+  env/fitness_test.cpp
+  env/driving_test.cpp)
+target_link_libraries(rv_env_tests PRIVATE rv_environments doctest::doctest)
+target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+revolvec_warnings(rv_env_tests)
+add_test(NAME environments COMMAND rv_env_tests)

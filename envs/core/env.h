@@ -1,0 +1,126 @@
+// The abstract task environment every trainer, recorder and renderer uses.
+//
+// An environment is a deterministic simulator: reset(seed) starts an episode,
+// step(action) advances it by one control step. After each call it exposes
+// two flat arrays: the policy's observation and the reward-visible variables
+// of its schema (envs/<name>/schema.toml, slot order, one f64 per slot), so a
+// compiled reward program can be evaluated on them without any copying. It
+// also computes its own reference reward and the state a renderer needs to
+// redraw the scene. Instances are independent: one per worker thread.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rv::envs {
+
+enum class SpaceKind { Box, Discrete };
+
+// An action space: Box(low, high) of `size` values, or Discrete(n), whose
+// action is one value holding an integer index in [0, n).
+struct Space {
+  SpaceKind kind = SpaceKind::Box;
+  std::size_t n = 0;  // Box: number of values; Discrete: number of choices
+  std::vector<double> low, high;
+
+  static Space box(std::size_t size, double low, double high);
+  static Space box(std::vector<double> low, std::vector<double> high);
+  static Space discrete(std::size_t choices);
+
+  // Values a step takes: n for Box, 1 for Discrete.
+  std::size_t action_size() const { return kind == SpaceKind::Box ? n : 1; }
+  // "Box(-0.4, 0.4, 17)" or "Discrete(66)".
+  std::string describe() const;
+};
+
+struct StepResult {
+  bool terminated = false;  // the task ended (fall, collision, success)
+  bool truncated = false;   // the time limit was reached
+  bool done() const { return terminated || truncated; }
+};
+
+// What the prompts and the feedback page say about the task.
+struct TaskInfo {
+  std::string name;         // registry key, also the schema's environment name
+  std::string title;        // from the schema
+  std::string description;  // from the schema
+  std::vector<std::string> aspects;  // checkboxes a human judge ticks (satisfactory / needs work)
+  std::string fitness;      // the automatic fitness function, in one sentence
+  int max_episode_steps = 0;
+};
+
+// One reward-visible variable as an environment fills it: name and slot count.
+struct VariableDecl {
+  std::string name;
+  std::size_t size;
+};
+
+class Env {
+ public:
+  virtual ~Env() = default;
+  Env(const Env&) = delete;
+  Env& operator=(const Env&) = delete;
+
+  virtual std::string_view name() const = 0;
+  const Space& action_space() const { return action_space_; }
+  std::size_t observation_size() const { return observation_.size(); }
+  std::size_t variable_count() const { return variables_.size(); }
+
+  // Starts an episode; the same seed gives the same episode, bit for bit.
+  void reset(uint64_t seed);
+  // Advances one control step. Throws std::invalid_argument on an action of
+  // the wrong size, a non-finite value, or (Discrete) a non-integer or an
+  // index out of range, and std::logic_error when the episode is over.
+  StepResult step(std::span<const double> action);
+  // Discrete convenience: step({index}).
+  StepResult step_index(int index);
+
+  std::span<const double> observation() const { return observation_; }
+  std::span<const double> variables() const { return variables_; }
+  // The environment's own reward for the last step (0 after reset).
+  double reward() const { return reward_; }
+  // The paper's expert reward (envs/<name>/expert.rv) on the current variables.
+  virtual double expert_reward() const = 0;
+
+  int episode_step() const { return episode_step_; }
+  bool episode_over() const { return over_; }
+  // Steps since the instance was created (driving exposes it as a variable);
+  // a replay sets it to the recorded value before reset.
+  uint64_t total_steps() const { return total_steps_; }
+  void set_total_steps(uint64_t steps) { total_steps_ = steps; }
+
+  // What a renderer needs: `scene` is fixed for an episode (parked cars, the
+  // door frame's position), `state` changes every step (qpos, car poses).
+  virtual std::span<const double> scene() const = 0;
+  virtual std::span<const double> state() const = 0;
+  // Restores a recorded scene and state for drawing (not for simulating).
+  virtual void restore_for_render(std::span<const double> scene, std::span<const double> state) = 0;
+
+ protected:
+  explicit Env(Space action_space, std::size_t observation_size, std::size_t variable_count);
+
+  virtual void do_reset(uint64_t seed) = 0;
+  // `action` is validated (Discrete: one integral value in range).
+  virtual StepResult do_step(std::span<const double> action) = 0;
+
+  // Throws std::logic_error unless `decls` match the schema `env` in name,
+  // order and size, and the variable array has the schema's slot count.
+  void check_schema(std::string_view env, std::span<const VariableDecl> decls) const;
+
+  std::vector<double> observation_;
+  std::vector<double> variables_;
+  double reward_ = 0.0;
+
+ private:
+  void validate(std::span<const double> action) const;
+
+  Space action_space_;
+  int episode_step_ = 0;
+  uint64_t total_steps_ = 0;
+  bool over_ = true;
+};
+
+}  // namespace rv::envs
