@@ -1,7 +1,7 @@
 # The environments. rv_envs holds only the schemas (the front end and the
 # fuzzer need nothing else); rv_environments holds the simulators, the
 # registry, fitness functions and trajectories; rv_render draws them.
-set(env_names driving humanoid door loop)
+set(env_names driving humanoid door loop pendulum)
 set(schema_files "")
 set(expert_files "")
 foreach(env ${env_names})
@@ -21,6 +21,24 @@ endif()
 
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
   NAMESPACE rv::envs FUNCTION embedded_experts FILES ${expert_files})
+set(model_files "")
+foreach(env humanoid door pendulum)
+  list(APPEND model_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/${env}.xml")
+endforeach()
+revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cpp"
+  NAMESPACE rv::envs FUNCTION embedded_models FILES ${model_files})
+
+# Debian's MuJoCo 2.2.2 exports /usr/include/libqhull_r/ as an include
+# directory, which exists only with libqhull-dev: drop paths that are missing.
+find_package(mujoco REQUIRED CONFIG)
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(mujoco_existing "")
+foreach(dir IN LISTS mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND mujoco_existing "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing}")
 
 add_library(rv_environments STATIC
   core/env.cpp
@@ -29,8 +47,14 @@ add_library(rv_environments STATIC
   driving/traffic.cpp
   driving/driving_env.cpp
   driving/scripted_driver.cpp
+  mujoco/model.cpp
+  mujoco/mujoco_env.cpp
+  pendulum/pendulum_env.cpp
+  humanoid/humanoid_env.cpp
+  door/door_env.cpp
   registry.cpp
-  "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp")
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cpp")
 target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt)
+target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt mujoco::mujoco)
 revolvec_warnings(rv_environments)

@@ -6,7 +6,10 @@
 #include <vector>
 
 #include "compiler/support/embedded_file.h"
+#include "envs/door/door_env.h"
 #include "envs/driving/driving_env.h"
+#include "envs/humanoid/humanoid_env.h"
+#include "envs/pendulum/pendulum_env.h"
 #include "envs/schemas.h"
 
 namespace rv::envs {
@@ -39,6 +42,10 @@ std::unique_ptr<Env> make_loop() {
   return std::make_unique<driving::DrivingEnv>(driving::single_loop_config());
 }
 
+std::unique_ptr<Env> make_humanoid() { return std::make_unique<HumanoidEnv>(); }
+std::unique_ptr<Env> make_door() { return std::make_unique<DoorEnv>(); }
+std::unique_ptr<Env> make_pendulum() { return std::make_unique<PendulumEnv>(); }
+
 std::vector<EnvEntry> build_registry() {
   std::vector<EnvEntry> r;
   const std::string eq2 =
@@ -49,10 +56,26 @@ std::vector<EnvEntry> build_registry() {
                     {"collision avoidance", "lane keeping", "managing consistent speed",
                      "smooth steering", "intersection and turn handling"},
                     eq2, 1000, false));
+  r.push_back(entry("humanoid", make_humanoid,
+                    {"stays upright", "forward speed", "human-like gait", "natural arm movement",
+                     "keeps a straight course"},
+                    "Eq. 3: the mean forward velocity of the centre of mass over the episode if the "
+                    "humanoid stayed upright for all 1000 steps, else 0",
+                    1000, false));
+  r.push_back(entry("door", make_door,
+                    {"reaches for the handle", "turns the latch", "pulls the door open",
+                     "opens the door quickly", "smooth, natural hand motion"},
+                    "Eq. 4: on success (hinge angle 1.35 rad) in `steps` steps, -steps/700 + 75/70 "
+                    "(1.0 at 50 steps or fewer, 0.5 at 400); 0 when the door is not opened",
+                    400, false));
   r.push_back(entry("loop", make_loop,
                     {"lane keeping", "managing consistent speed", "smooth steering",
                      "corner handling"},
                     eq2, 500, true));
+  r.push_back(entry("pendulum", make_pendulum,
+                    {"keeps the pole upright", "keeps the cart near the middle", "gentle, smooth pushes"},
+                    "the fraction of the 1000 steps the pole stayed within 0.2 rad of vertical",
+                    1000, true));
   return r;
 }
 

@@ -15,6 +15,8 @@ packages=(
   antlr4 libantlr4-runtime-dev uuid-dev
   # libraries used by the front end
   libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libdtl-dev
+  # environments: MuJoCo 2.2.2 (its CMake target names libqhull_r's headers)
+  libmujoco-dev libqhull-dev
   # tests
   doctest-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes

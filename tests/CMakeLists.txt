@@ -25,7 +25,10 @@ add_executable(rv_env_tests
   env/main.cpp
   env/core_test.cpp
   env/fitness_test.cpp
-  env/driving_test.cpp)
+  env/driving_test.cpp
+  env/pendulum_test.cpp
+  env/humanoid_test.cpp
+  env/door_test.cpp)
 target_link_libraries(rv_env_tests PRIVATE rv_environments doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)

@@ -20,7 +20,7 @@ TEST_CASE("spaces describe themselves") {
 }
 
 TEST_CASE("the registry lists every environment and rejects unknown names") {
-  CHECK(env_names() == "driving, loop");
+  CHECK(env_names() == "driving, humanoid, door, loop, pendulum");
   for (const EnvEntry& e : env_registry()) {
     CAPTURE(e.name);
     CHECK(builtin_schemas().find(e.name));
@@ -33,7 +33,7 @@ TEST_CASE("the registry lists every environment and rejects unknown names") {
     make_env("nowhere");
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
-    CHECK(std::string(e.what()) == "unknown environment `nowhere` (known: driving, loop)");
+    CHECK(std::string(e.what()) == "unknown environment `nowhere` (known: driving, humanoid, door, loop, pendulum)");
   }
 }
 

@@ -10,7 +10,7 @@ namespace {
 
 TEST_CASE("the shipped schemas parse and have the specified layout") {
   const SchemaLibrary& lib = envs::builtin_schemas();
-  CHECK(lib.names() == std::vector<std::string>{"driving", "humanoid", "door", "loop"});
+  CHECK(lib.names() == std::vector<std::string>{"driving", "humanoid", "door", "loop", "pendulum"});
 
   const Schema& driving = *lib.find("driving");
   CHECK(driving.variables.size() == 16);
