@@ -43,6 +43,8 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 add_library(rv_environments STATIC
   core/env.cpp
   core/fitness.cpp
+  core/trajectory.cpp
+  core/baseline_policy.cpp
   driving/road_map.cpp
   driving/traffic.cpp
   driving/driving_env.cpp
@@ -56,5 +58,6 @@ add_library(rv_environments STATIC
   "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
   "${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cpp")
 target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt mujoco::mujoco)
+target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt mujoco::mujoco
+  PRIVATE nlohmann_json::nlohmann_json)
 revolvec_warnings(rv_environments)
