@@ -61,3 +61,17 @@ target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt mujoco::mujoco
   PRIVATE nlohmann_json::nlohmann_json)
 revolvec_warnings(rv_environments)
+
+# Rendering: MuJoCo offscreen through OSMesa (Mesa's llvmpipe), the driving
+# tasks with Cairo, videos through Debian's ffmpeg (a child process).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(rv_render STATIC
+  render/frame.cpp
+  render/mujoco_renderer.cpp
+  render/driving_renderer.cpp
+  render/video_writer.cpp
+  render/trajectory_video.cpp)
+target_link_libraries(rv_render PUBLIC rv_environments PkgConfig::CAIRO PRIVATE PkgConfig::OSMESA)
+revolvec_warnings(rv_render)

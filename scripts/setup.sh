@@ -15,8 +15,10 @@ packages=(
   antlr4 libantlr4-runtime-dev uuid-dev
   # libraries used by the front end
   libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libdtl-dev
-  # environments: MuJoCo 2.2.2 (its CMake target names libqhull_r's headers)
-  libmujoco-dev libqhull-dev
+  # environments: MuJoCo 2.2.2 (its CMake target names libqhull_r's headers);
+  # rendering offscreen on Mesa's llvmpipe (OSMesa), 2D drawing (Cairo),
+  # video encoding (the ffmpeg program)
+  libmujoco-dev libqhull-dev libosmesa6-dev libcairo2-dev ffmpeg
   # tests
   doctest-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes

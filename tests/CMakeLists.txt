@@ -29,8 +29,9 @@ add_executable(rv_env_tests
   env/pendulum_test.cpp
   env/humanoid_test.cpp
   env/door_test.cpp
-  env/trajectory_test.cpp)
-target_link_libraries(rv_env_tests PRIVATE rv_environments doctest::doctest)
+  env/trajectory_test.cpp
+  env/render_test.cpp)
+target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)

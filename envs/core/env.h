@@ -84,6 +84,8 @@ class Env {
   double reward() const { return reward_; }
   // The paper's expert reward (envs/<name>/expert.rv) on the current variables.
   virtual double expert_reward() const = 0;
+  // Simulated seconds per step (videos play at this pace).
+  virtual double step_seconds() const = 0;
 
   int episode_step() const { return episode_step_; }
   bool episode_over() const { return over_; }

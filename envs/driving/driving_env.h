@@ -45,6 +45,7 @@ class DrivingEnv final : public Env {
 
   std::string_view name() const override { return config_.name; }
   double expert_reward() const override;
+  double step_seconds() const override { return 0.1; }
   std::span<const double> scene() const override { return scene_; }
   std::span<const double> state() const override { return state_; }
   void restore_for_render(std::span<const double> scene, std::span<const double> state) override;
@@ -54,6 +55,8 @@ class DrivingEnv final : public Env {
   Box ego_box() const;
   double heading() const { return heading_; }
   double speed() const { return speed_; }
+  double steer() const { return steer_; }
+  bool collided() const { return collision_; }
   const std::array<double, kRays>& rays() const { return rays_; }
 
  protected:

@@ -15,6 +15,7 @@ class MujocoEnv : public Env {
   int frame_skip() const { return frame_skip_; }
   // Seconds of simulated time per control step.
   double control_dt() const { return model_->opt.timestep * frame_skip_; }
+  double step_seconds() const override { return control_dt(); }
 
   std::span<const double> state() const override {
     return {data_->qpos, static_cast<std::size_t>(model_->nq)};

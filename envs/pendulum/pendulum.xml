@@ -6,13 +6,15 @@
   <visual>
     <global offwidth="640" offheight="480"/>
     <quality shadowsize="0" offsamples="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
   <default>
     <joint limited="true" damping="1" armature="0"/>
     <geom contype="0" conaffinity="0" friction="1 0.1 0.1" rgba="0.8 0.6 0.2 1"/>
   </default>
   <asset>
-    <texture name="floor" type="2d" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.2 0.24 0.28" width="64" height="64"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.5 0.65 0.8" rgb2="0.1 0.1 0.15" width="64" height="384"/>
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.45 0.5 0.55" rgb2="0.35 0.4 0.45" width="64" height="64"/>
     <material name="floor" texture="floor" texrepeat="8 8"/>
   </asset>
   <worldbody>
