@@ -1,5 +1,5 @@
 # The `revolvec` binary: one executable, one subcommand per task.
-add_executable(revolvec main.cpp cmd_check.cpp cmd_fmt.cpp cmd_diff.cpp cmd_info.cpp)
+add_executable(revolvec main.cpp cmd_check.cpp cmd_fmt.cpp cmd_diff.cpp cmd_info.cpp cmd_render.cpp)
 target_include_directories(revolvec PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(revolvec PRIVATE rv_compiler rv_envs CLI11::CLI11)
+target_link_libraries(revolvec PRIVATE rv_compiler rv_envs rv_environments rv_render CLI11::CLI11)
 revolvec_warnings(revolvec)

@@ -4,6 +4,7 @@
 // 2 a usage or I/O error.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,23 @@ int run_explain(const std::optional<std::string>& code);
 int run_envs_list();
 int run_envs_show(const std::string& name);
 int run_builtins(const std::string& format);
+
+struct RolloutArgs {
+  std::string env;
+  std::string output;
+  std::string policy = "random";  // random | zero | scripted
+  uint64_t seed = 0;
+  int steps = 1 << 30;            // at most this many steps
+};
+int run_rollout(const RolloutArgs& args);
+
+struct RenderArgs {
+  std::string trajectory;
+  std::string output;  // .webm, .mp4 or .png
+  int width = 320, height = 240;
+};
+int run_render(const RenderArgs& args);
+int run_replay(const std::string& path);
 
 // True when output to `stream` (stdout or stderr) should be coloured.
 bool use_color(ColorMode mode, bool to_stderr);

@@ -60,6 +60,26 @@ int main(int argc, char** argv) {
   CLI::App* envs_show = envs_cmd->add_subcommand("show", "Show one environment's schema");
   envs_show->add_option("name", env_name, "Environment name")->required();
 
+  rv::cli::RolloutArgs rollout;
+  CLI::App* rollout_cmd = app.add_subcommand("rollout", "Record an episode of a baseline policy");
+  rollout_cmd->add_option("env", rollout.env, "Environment name")->required();
+  rollout_cmd->add_option("-o,--output", rollout.output, "Trajectory file to write")->required();
+  rollout_cmd->add_option("--policy", rollout.policy, "random, zero or scripted")
+      ->check(CLI::IsMember({"random", "zero", "scripted"}));
+  rollout_cmd->add_option("--seed", rollout.seed, "Episode seed");
+  rollout_cmd->add_option("--steps", rollout.steps, "Stop after this many steps")->check(CLI::PositiveNumber);
+
+  rv::cli::RenderArgs render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Draw a trajectory into a video (.webm, .mp4) or a picture (.png)");
+  render_cmd->add_option("trajectory", render.trajectory, "Trajectory file")->required();
+  render_cmd->add_option("-o,--output", render.output, "Video or PNG to write")->required();
+  render_cmd->add_option("--width", render.width, "Frame width (even)")->check(CLI::Range(16, 4096));
+  render_cmd->add_option("--height", render.height, "Frame height (even)")->check(CLI::Range(16, 4096));
+
+  std::string replay_path;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Check that a trajectory re-simulates bit for bit");
+  replay_cmd->add_option("trajectory", replay_path, "Trajectory file")->required();
+
   std::string builtins_format = "text";
   CLI::App* builtins_cmd = app.add_subcommand("builtins", "List the built-in functions");
   builtins_cmd->add_option("--format", builtins_format, "text or markdown")
@@ -79,5 +99,8 @@ int main(int argc, char** argv) {
   if (envs_show->parsed()) return rv::cli::run_envs_show(env_name);
   if (envs_cmd->parsed()) return rv::cli::run_envs_list();
   if (builtins_cmd->parsed()) return rv::cli::run_builtins(builtins_format);
+  if (rollout_cmd->parsed()) return rv::cli::run_rollout(rollout);
+  if (render_cmd->parsed()) return rv::cli::run_render(render);
+  if (replay_cmd->parsed()) return rv::cli::run_replay(replay_path);
   return 2;
 }

@@ -25,15 +25,29 @@ std::string_view expert_text(std::string_view name) {
   throw std::logic_error(fmt::format("no expert reward embedded for `{}`", name));
 }
 
-EnvEntry entry(std::string_view name, std::unique_ptr<Env> (*make)(),
-               std::vector<std::string> aspects, std::string fitness, int max_steps, bool small) {
+struct Text {
+  std::vector<std::string> aspects;
+  std::string fitness, actions, observation;
+};
+
+EnvEntry entry(std::string_view name, std::unique_ptr<Env> (*make)(), Text text, int max_steps,
+               bool small) {
   const Schema* schema = builtin_schemas().find(name);
   if (!schema) throw std::logic_error(fmt::format("no schema for environment `{}`", name));
   EnvEntry e{name, make, {}, expert_text(name), small};
-  e.task = {std::string(name), schema->title, schema->description, std::move(aspects),
-            std::move(fitness), max_steps};
+  e.task = {std::string(name), schema->title, schema->description, std::move(text.aspects),
+            std::move(text.fitness), std::move(text.actions), std::move(text.observation), max_steps};
   return e;
 }
+
+const char* kDrivingActions =
+    "index i in [0, 66): throttle i / 33 (integer division: off or on), steering command "
+    "-0.8 + 0.05 (i % 33), steering angle command x 40 degrees (-32 to +32 in 2 degree steps)";
+const char* kDrivingObservation =
+    "28 values: heading (sin, cos), vx / 10, vy / 10, speed / 10, steering / 0.8, signed "
+    "lateral offset / 4, heading error / pi, centreline points 5, 10 and 20 m ahead in the car "
+    "frame (x / 20, y / 20), 9 rays (-80 to +80 degrees, 20 apart, range / 20; the middle one is "
+    "the front distance), action_list / 0.8, last throttle";
 
 std::unique_ptr<Env> make_driving() {
   return std::make_unique<driving::DrivingEnv>(driving::street_grid_config());
@@ -53,28 +67,44 @@ std::vector<EnvEntry> build_registry() {
       "15 m/s or farther than 4 m from the nearest waypoint, else the mean of a speed score (1 in "
       "[8, 11.5] m/s) and a distance score (1 within 0.5 m of a waypoint, 0 beyond 1 m)";
   r.push_back(entry("driving", make_driving,
-                    {"collision avoidance", "lane keeping", "managing consistent speed",
-                     "smooth steering", "intersection and turn handling"},
-                    eq2, 1000, false));
+                    {{"collision avoidance", "lane keeping", "managing consistent speed",
+                      "smooth steering", "intersection and turn handling"},
+                     eq2, kDrivingActions, kDrivingObservation},
+                    1000, false));
   r.push_back(entry("humanoid", make_humanoid,
-                    {"stays upright", "forward speed", "human-like gait", "natural arm movement",
-                     "keeps a straight course"},
-                    "Eq. 3: the mean forward velocity of the centre of mass over the episode if the "
-                    "humanoid stayed upright for all 1000 steps, else 0",
+                    {{"stays upright", "forward speed", "human-like gait", "natural arm movement",
+                      "keeps a straight course"},
+                     "Eq. 3: the mean forward velocity of the centre of mass over the episode if "
+                     "the humanoid stayed upright for all 1000 steps, else 0",
+                     "17 motor commands in [-0.4, 0.4] (abdomen y, z, x; right hip x, z, y, knee; "
+                     "left hip x, z, y, knee; right shoulder 1, 2, elbow; left shoulder 1, 2, elbow), "
+                     "times gears 100 (300 hip y, 200 knee, 25 arms); frame skip 5 at 0.003 s",
+                     "376 values: qpos without the torso's x and y (22), qvel (23), cinert (14 x 10), "
+                     "cvel (14 x 6), qfrc_actuator (23), cfrc_ext (14 x 6); the world body's rows "
+                     "are included"},
                     1000, false));
   r.push_back(entry("door", make_door,
-                    {"reaches for the handle", "turns the latch", "pulls the door open",
-                     "opens the door quickly", "smooth, natural hand motion"},
-                    "Eq. 4: on success (hinge angle 1.35 rad) in `steps` steps, -steps/700 + 75/70 "
-                    "(1.0 at 50 steps or fewer, 0.5 at 400); 0 when the door is not opened",
+                    {{"reaches for the handle", "turns the latch", "pulls the door open",
+                      "opens the door quickly", "smooth, natural hand motion"},
+                     "Eq. 4: on success (hinge angle 1.35 rad) in `steps` steps, -steps/700 + "
+                     "75/70 (1.0 at 50 steps or fewer, 0.5 at 400); 0 when the door is not opened",
+                     "28 servo targets in [-1, 1] (clipped), each mapped to its joint's control "
+                     "range: mid + a x half width (arm slide and rotations, wrist, 22 finger joints)",
+                     "39 values: joint angles qpos[1:28] (27), latch angle, hinge angle, palm "
+                     "position (3), handle position (3), palm - handle (3), door open (+1 past 1.0 "
+                     "rad, else -1)"},
                     400, false));
   r.push_back(entry("loop", make_loop,
-                    {"lane keeping", "managing consistent speed", "smooth steering",
-                     "corner handling"},
-                    eq2, 500, true));
+                    {{"lane keeping", "managing consistent speed", "smooth steering",
+                      "corner handling"},
+                     eq2, kDrivingActions, kDrivingObservation},
+                    500, true));
   r.push_back(entry("pendulum", make_pendulum,
-                    {"keeps the pole upright", "keeps the cart near the middle", "gentle, smooth pushes"},
-                    "the fraction of the 1000 steps the pole stayed within 0.2 rad of vertical",
+                    {{"keeps the pole upright", "keeps the cart near the middle",
+                      "gentle, smooth pushes"},
+                     "the fraction of the 1000 steps the pole stayed within 0.2 rad of vertical",
+                     "one force command in [-3, 3] (clipped), times gear 100, on the cart",
+                     "4 values: cart position, pole angle, cart velocity, pole angular velocity"},
                     1000, true));
   return r;
 }

@@ -35,3 +35,5 @@ target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render doctest::do
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)
+add_test(NAME env_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/env_cli_test.sh" $<TARGET_FILE:revolvec>
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "envs/core/rng.h"
+#include "envs/driving/driving_env.h"
 #include "envs/driving/scripted_driver.h"
 
 namespace rv::envs {
@@ -36,9 +37,12 @@ Policy make_baseline_policy(std::string_view kind, const Env& env, uint64_t seed
     return [a](std::span<const double>) { return a; };
   }
   if (kind == "scripted" && is_driving(env)) {
-    driving::ScriptedDriver driver;
-    driver.brake_distance = 12.0;
-    return [driver](std::span<const double> o) { return std::vector<double>{double(driver.act(o))}; };
+    // the route driver reads the map and the car's pose from the environment itself
+    auto driver = std::make_shared<driving::RouteDriver>(seed);
+    const auto* sim = static_cast<const driving::DrivingEnv*>(&env);
+    return [driver, sim](std::span<const double>) {
+      return std::vector<double>{static_cast<double>(driver->act(*sim))};
+    };
   }
   if (kind == "scripted" && env.name() == "pendulum") {
     return [](std::span<const double> o) {

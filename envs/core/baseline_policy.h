@@ -2,8 +2,9 @@
 // score?), smoke tests, benchmarks and `revolvec rollout`: "random" (uniform
 // over the action space, seeded), "zero" (Box: all zeros; Discrete: straight
 // ahead without throttle for the driving tasks, index 0 otherwise) and
-// "scripted" (the driving tasks' pure-pursuit driver, the pendulum's linear
-// balance controller; the other tasks have none).
+// "scripted" (the driving tasks' route-following driver, which reads the
+// map and pose from `env` itself, so the policy is bound to that instance;
+// the pendulum's linear balance controller; the other tasks have none).
 #pragma once
 
 #include <functional>

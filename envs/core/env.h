@@ -49,6 +49,8 @@ struct TaskInfo {
   std::string description;  // from the schema
   std::vector<std::string> aspects;  // checkboxes a human judge ticks (satisfactory / needs work)
   std::string fitness;      // the automatic fitness function, in one sentence
+  std::string actions;      // what an action means
+  std::string observation;  // the policy's observation, part by part
   int max_episode_steps = 0;
 };
 

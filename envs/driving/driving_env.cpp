@@ -14,6 +14,10 @@ constexpr double kDt = 0.1;          // seconds per action
 constexpr int kSubsteps = 5;
 constexpr double kMaxSteerDeg = 40;  // steer 1.0 would be 40 degrees; commands stop at 0.8
 constexpr double kRayOrigin = kCarLength / 2;  // rays start at the front bumper
+// With the throttle closed the car slows by 0.9 m/s^2 more than the rolling
+// and air resistance alone (about 1.3 m/s^2 in all at 10 m/s): there is no
+// brake action, and without engine braking no car ahead could be avoided.
+constexpr double kEngineBraking = 0.9;
 
 const VariableDecl kVariables[] = {
     {"curr_x", 1}, {"curr_y", 1}, {"vx", 1}, {"vy", 1}, {"yaw", 1}, {"pitch", 1},
@@ -107,7 +111,8 @@ void DrivingEnv::integrate(double steer, double throttle) {
     pos_.x += speed_ * std::cos(course) * h;
     pos_.y += speed_ * std::sin(course) * h;
     heading_ += speed_ * turn * h;
-    double a = throttle * 4.0 * (1.0 - speed_ / 25.0) - 0.3 - 0.0012 * speed_ * speed_;
+    double a = throttle * 4.0 * (1.0 - speed_ / 25.0) - 0.3 - 0.0012 * speed_ * speed_ -
+               (1.0 - throttle) * kEngineBraking;
     speed_ = std::max(0.0, speed_ + a * h);
   }
   heading_ = wrap_pi(heading_);

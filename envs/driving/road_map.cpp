@@ -10,6 +10,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kSpacing = 0.5;  // at most this far between waypoints
+constexpr double kArcPenalty = 0.3;  // m; see query_piece
 
 double wrap_2pi(double a) {
   a = std::fmod(a, 2 * kPi);
@@ -112,6 +113,7 @@ void RoadMap::finish(const std::vector<Vec2>& junctions, double clearance) {
       parking_.push_back({c - left * 3.0, h});
     }
   }
+  find_branches();
   ring_.begin.clear();
   ring_.length = 0;
   for (const Route::Leg& leg : ring_.legs) {
@@ -123,7 +125,7 @@ void RoadMap::finish(const std::vector<Vec2>& junctions, double clearance) {
 RoadMap RoadMap::street_grid() {
   RoadMap m;
   m.name_ = "street_grid";
-  const double G = 128.0, R = 12.0, stub = 56.0, turn = 10.0;
+  const double G = 128.0, R = 12.0, stub = 48.0;
   // the outer ring, counter-clockwise: bottom, right, top, left with corner arcs
   m.add_line({-G + R, -G}, {G - R, -G}, true);      // 0 bottom, eastwards
   m.add_arc({G - R, -G + R}, R, -kPi / 2, kPi / 2);  // 1
@@ -135,11 +137,10 @@ RoadMap RoadMap::street_grid() {
   m.add_arc({-G + R, -G + R}, R, kPi, kPi / 2);      // 7
   m.ring_.legs = {{0, true}, {1, true}, {2, true}, {3, true},
                   {4, false}, {5, true}, {6, false}, {7, true}};
-  // the middle streets and the stub street with its turning circle
+  // the middle streets and the stub street, a dead end east of the grid
   m.add_line({-G, 0}, {G, 0}, true);
   m.add_line({0, -G}, {0, G}, true);
   m.add_line({G, 0}, {G + stub, 0}, true);
-  m.add_arc({G + stub + turn, 0}, turn, kPi, 2 * kPi);
   const Vec2 E{1, 0}, W{-1, 0}, N{0, 1}, S{0, -1};
   m.add_junction_arcs({0, 0}, {E, N, W, S}, R);
   m.add_junction_arcs({0, G}, {E, W, S}, R);
@@ -148,7 +149,7 @@ RoadMap RoadMap::street_grid() {
   m.add_junction_arcs({G, 0}, {E, N, W, S}, R);
   for (Vec2 d : {E, N, W, S}) m.starts_.push_back({d * 8.0, std::atan2(d.y, d.x)});
   std::vector<Vec2> junctions{{0, 0}, {0, G}, {0, -G}, {-G, 0}, {G, 0},
-                              {G, G}, {G, -G}, {-G, G}, {-G, -G}, {G + stub, 0}};
+                              {G, G}, {G, -G}, {-G, G}, {-G, -G}};
   m.finish(junctions, R + 7.0);
   return m;
 }
@@ -171,7 +172,7 @@ RoadMap RoadMap::single_loop() {
   return m;
 }
 
-void RoadMap::query_piece(int i, Vec2 p, RoadQuery& best, double& best_offset) const {
+void RoadMap::query_piece(int i, Vec2 p, RoadQuery& best, double& best_score) const {
   const RoadPiece& r = pieces_[i];
   double s, offset, signed_offset;
   if (r.kind == RoadPiece::Kind::Line) {
@@ -194,9 +195,11 @@ void RoadMap::query_piece(int i, Vec2 p, RoadQuery& best, double& best_offset) c
   double k = std::round(s / r.spacing());
   double min_pos = (p - waypoints_[r.first_waypoint + static_cast<int>(k)]).norm();
   if (min_pos < best.min_pos) best.min_pos = min_pos;
-  if (offset < best_offset) {
-    best_offset = offset;
-    best.offset = offset;
+  if (offset < best.offset) best.offset = offset;
+  // the piece a driver is on: through roads win over junction arcs that start beside them
+  double score = offset + (r.kind == RoadPiece::Kind::Arc ? kArcPenalty : 0.0);
+  if (score < best_score) {
+    best_score = score;
     best.signed_offset = std::fabs(signed_offset) <= offset + 1e-9 ? signed_offset
                                                                   : std::copysign(offset, signed_offset);
     best.piece = i;
@@ -204,9 +207,52 @@ void RoadMap::query_piece(int i, Vec2 p, RoadQuery& best, double& best_offset) c
   }
 }
 
+// Where two pieces meet at an end point of one of them and run in the same
+// direction there: the places a driver can change pieces (a street into a
+// junction arc and out of it, a corner arc into the next street).
+void RoadMap::find_branches() {
+  int n = static_cast<int>(pieces_.size());
+  std::vector<Vec2> points;
+  for (const RoadPiece& p : pieces_) points.insert(points.end(), {p.start, p.end});
+  auto can_leave = [](const RoadPiece& p, double s, double sign) {  // travel on from s
+    return !(s < 1e-9 && sign < 0) && !(s > p.length - 1e-9 && sign > 0);
+  };
+  for (int from = 0; from < n; ++from) {
+    for (int to = 0; to < n; ++to) {
+      const RoadPiece &a = pieces_[from], &b = pieces_[to];
+      if (from == to || (a.kind == RoadPiece::Kind::Arc && b.kind == RoadPiece::Kind::Arc)) continue;
+      for (Vec2 point : points) {
+        double da, db;
+        double sa = project(from, point, da), sb = project(to, point, db);
+        if (da > 1e-6 || db > 1e-6) continue;
+        double along = a.tangent_at(sa).dot(b.tangent_at(sb));
+        if (std::fabs(along) < 0.95) continue;
+        for (double sign : {1.0, -1.0}) {
+          double to_sign = along > 0 ? sign : -sign;
+          // arrive along `from` (so it must extend behind), leave along `to`
+          if (!can_leave(a, sa, -sign) || !can_leave(b, sb, to_sign)) continue;
+          bool duplicate = std::any_of(branches_.begin(), branches_.end(), [&](const Branch& x) {
+            return x.from == from && x.to == to && x.sign == sign && std::fabs(x.s - sa) < 1e-6;
+          });
+          if (!duplicate) branches_.push_back({from, sa, sign, to, sb, to_sign});
+        }
+      }
+    }
+  }
+}
+
+double RoadMap::project(int piece, Vec2 p, double& distance) const {
+  RoadQuery q;
+  q.min_pos = q.offset = 1e300;
+  double score = 1e300;
+  query_piece(piece, p, q, score);
+  distance = q.offset;
+  return q.s;
+}
+
 RoadQuery RoadMap::query(Vec2 p, int hint) const {
   RoadQuery best;
-  best.min_pos = 1e300;
+  best.min_pos = best.offset = 1e300;
   double best_offset = 1e300;
   int n = static_cast<int>(pieces_.size());
   if (hint >= 0 && hint < n) query_piece(hint, p, best, best_offset);

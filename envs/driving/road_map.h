@@ -5,7 +5,7 @@
 // route the moving cars follow, and where cars may park or the ego may start.
 //
 // Two maps: the street grid of the driving task (three streets each way,
-// 128 m apart, a stub street ending in a turning circle, every corner and
+// 128 m apart, a dead-end stub street east of the grid, every corner and
 // junction rounded with 12 m arcs) and the single loop of the small task.
 #pragma once
 
@@ -60,6 +60,15 @@ struct Route {
   void pose(const std::vector<RoadPiece>& pieces, double s, Vec2& pos, Vec2& dir) const;
 };
 
+// A place where a driver travelling along piece `from` at arc length `s` in
+// direction `sign` can carry on along piece `to` from `to_s` in `to_sign`.
+struct Branch {
+  int from;
+  double s, sign;
+  int to;
+  double to_s, to_sign;
+};
+
 struct Pose {
   Vec2 pos;
   double heading = 0;
@@ -79,12 +88,15 @@ class RoadMap {
   // Where an episode may start: a point on a centreline and the heading.
   const std::vector<Pose>& start_lines() const { return starts_; }
   double half_width() const { return 4.0; }
+  const std::vector<Branch>& branches() const { return branches_; }
   Vec2 bounds_lo() const { return lo_; }
   Vec2 bounds_hi() const { return hi_; }
 
   // `hint` is the piece found by the last query (or -1): tried first, so the
   // others can be culled by their bounding boxes.
   RoadQuery query(Vec2 p, int hint = -1) const;
+  // The nearest point of one piece: its arc length and distance.
+  double project(int piece, Vec2 p, double& distance) const;
   // The centreline point `distance` metres from q's point along its piece in
   // direction `sign` (+1/-1), continuing onto a piece that carries on smoothly
   // at an end, else stopping at the end.
@@ -96,12 +108,14 @@ class RoadMap {
   void add_junction_arcs(Vec2 junction, std::vector<Vec2> arms, double radius);
   void finish(const std::vector<Vec2>& junctions, double clearance);
   void query_piece(int i, Vec2 p, RoadQuery& best, double& best_offset) const;
+  void find_branches();
 
   std::string name_;
   std::vector<RoadPiece> pieces_;
   std::vector<Vec2> waypoints_;
   Route ring_;
   std::vector<Pose> parking_, starts_;
+  std::vector<Branch> branches_;
   Vec2 lo_, hi_;
 };
 

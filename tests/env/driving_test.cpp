@@ -141,7 +141,8 @@ TEST_CASE("termination: leaving the road, stopping, and the time limit") {
 
   env.reset(2);
   r = {};
-  while (!r.done()) r = env.step_index(16);  // straight, no throttle: coasts to a stop
+  RouteDriver coast(2, 0.0);  // keeps to the road, never opens the throttle
+  while (!r.done()) r = env.step_index(coast.act(env));
   CHECK(r.terminated);
   CHECK(env.variables()[7] == 0.0);
   CHECK(env.variables()[6] < 2.0);
