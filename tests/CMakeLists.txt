@@ -30,7 +30,9 @@ add_executable(rv_env_tests
   env/humanoid_test.cpp
   env/door_test.cpp
   env/trajectory_test.cpp
-  env/render_test.cpp)
+  env/render_test.cpp
+  env/reference_eval.cpp
+  env/expert_program_test.cpp)
 target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)

@@ -1,0 +1,46 @@
+// The expert reward programs (envs/<name>/expert.rv), checked by the front
+// end and evaluated on the variables of recorded steps, equal the C++
+// expert reward of each environment; where the environment's own reward is
+// the expert reward (all but the humanoid, whose own reward is v4's), that
+// too. The programs are also the files `revolvec check` sees.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "envs/core/baseline_policy.h"
+#include "envs/core/trajectory.h"
+#include "envs/registry.h"
+#include "tests/env/reference_eval.h"
+
+namespace rv::envs {
+namespace {
+
+TEST_CASE("expert.rv evaluated on recorded steps equals the C++ expert reward") {
+  for (const EnvEntry& e : env_registry()) {
+    CAPTURE(e.name);
+    checked::Program program = test::check_program(std::string(e.name) + "/expert.rv", std::string(e.expert_program));
+    CHECK(program.env == e.name);
+    std::unique_ptr<Env> env = e.make();
+    bool scripted = e.name == "driving" || e.name == "loop" || e.name == "pendulum";
+    Policy policy = make_baseline_policy(scripted ? "scripted" : "random", *env, 5);
+    Trajectory t = record_episode(*env, 5, policy, 200);
+    std::unique_ptr<Env> replay = e.make();
+    replay->reset(t.seed);
+    int compared = 0;
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t r = 1; r < t.records(); ++r) {
+      replay->step(t.action(r));
+      double program_value = test::evaluate(program, t.variables_at(r));
+      double cpp = replay->expert_reward();
+      CHECK(program_value == doctest::Approx(cpp).epsilon(1e-12));
+      if (e.name != "humanoid") CHECK(t.rewards[r] == doctest::Approx(program_value).epsilon(1e-12));
+      lo = std::min(lo, cpp), hi = std::max(hi, cpp);
+      ++compared;
+    }
+    CHECK(compared >= 10);
+    if (e.name != "pendulum") CHECK(hi > lo);  // the steps exercise the reward, not one constant
+  }
+}
+
+}  // namespace
+}  // namespace rv::envs
