@@ -80,6 +80,8 @@ class Env {
   // Discrete convenience: step({index}).
   StepResult step_index(int index);
 
+  // Both arrays keep their size and address for the instance's lifetime, so
+  // a compiled reward (or a batch of them) may hold the pointer.
   std::span<const double> observation() const { return observation_; }
   std::span<const double> variables() const { return variables_; }
   // The environment's own reward for the last step (0 after reset).

@@ -38,6 +38,7 @@ contains out "reward expert_humanoid for humanoid" "expert reward"
 expect 2 "envs show an unknown environment" -- "$rv" envs show nowhere
 contains err "known: driving, humanoid, door, loop, pendulum" "known names"
 
+expect 0 "the expert rewards check clean" -- "$rv" check --werror envs/*/expert.rv
 expect 0 "rollout of the scripted loop driver" -- "$rv" rollout loop --policy scripted --seed 3 -o "$tmp/loop.rvtraj"
 contains out "loop: 500 steps (truncated)" "rollout summary"
 expect 0 "replay is bit for bit" -- "$rv" replay "$tmp/loop.rvtraj"

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "envs/registry.h"
 #include "envs/schemas.h"
@@ -66,6 +68,56 @@ TEST_CASE("every environment fills its schema's slots and validates actions") {
     CHECK(env->episode_step() == 1);
     for (double v : env->variables()) CHECK(std::isfinite(v));
     for (double v : env->observation()) CHECK(std::isfinite(v));
+  }
+}
+
+// One episode's variables, concatenated, under a fixed action pattern.
+std::vector<double> episode_trace(Env& env, uint64_t seed, int steps) {
+  env.reset(seed);
+  std::vector<double> trace;
+  std::vector<double> action(env.action_space().action_size(), 0.0);
+  for (int t = 0; t < steps && !env.episode_over(); ++t) {
+    for (std::size_t i = 0; i < action.size(); ++i) {
+      action[i] = env.action_space().kind == SpaceKind::Discrete ? (t * 7 + 16) % 66
+                                                                 : 0.3 * std::sin(0.2 * t + static_cast<double>(i));
+    }
+    env.step(action);
+    trace.insert(trace.end(), env.variables().begin(), env.variables().end());
+  }
+  return trace;
+}
+
+TEST_CASE("instances in parallel threads give the serial results bit for bit") {
+  for (const char* name : {"humanoid", "door", "driving"}) {
+    CAPTURE(name);
+    std::unique_ptr<Env> serial = make_env(name);
+    std::vector<double> expected = episode_trace(*serial, 3, 15);
+    std::vector<std::vector<double>> got(2);
+    std::vector<std::thread> workers;
+    for (int w = 0; w < 2; ++w) {
+      workers.emplace_back([&, w] {
+        std::unique_ptr<Env> env = make_env(name);  // one instance per thread
+        got[w] = episode_trace(*env, 3, 15);
+      });
+    }
+    for (std::thread& t : workers) t.join();
+    for (const auto& g : got) {
+      REQUIRE(g.size() == expected.size());
+      CHECK(std::memcmp(g.data(), expected.data(), g.size() * sizeof(double)) == 0);
+    }
+  }
+}
+
+TEST_CASE("the variable and observation arrays keep their address across steps") {
+  for (const EnvEntry& e : env_registry()) {
+    std::unique_ptr<Env> env = e.make();
+    const double* vars = env->variables().data();
+    const double* obs = env->observation().data();
+    env->reset(0);
+    env->step(std::vector<double>(env->action_space().action_size(), 0.0));
+    env->reset(1);
+    CHECK(env->variables().data() == vars);
+    CHECK(env->observation().data() == obs);
   }
 }
 
