@@ -65,6 +65,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     throw std::runtime_error(fmt::format("cannot run ffmpeg ({}); install Debian's ffmpeg package", std::strerror(err)));
   }
   fd_ = pipe_fd[1];
+  std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg must not kill us; write() reports it
 }
 
 VideoWriter::~VideoWriter() {
@@ -81,7 +82,6 @@ void VideoWriter::add(const Frame& frame) {
   }
   const uint8_t* p = frame.rgb.data();
   std::size_t left = frame.rgb.size();
-  std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg must not kill us; write() reports it
   while (left > 0) {
     ssize_t n = ::write(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;

@@ -142,9 +142,10 @@ double hinge_after_push(double latch_angle) {
 }
 
 TEST_CASE("the bolt blocks the door until the latch is turned") {
-  CHECK(hinge_after_push(0.0) < 0.05);   // fact table: 0.0154 rad
-  CHECK(hinge_after_push(0.8) < 0.05);   // fact table: 0.0316 rad
-  CHECK(hinge_after_push(1.6) > 1.5);    // fact table: 1.5604 rad
+  // the fact table's latchtest.c results, to the 4 digits it prints
+  CHECK(std::fabs(hinge_after_push(0.0) - 0.0154) < 5e-5);
+  CHECK(std::fabs(hinge_after_push(0.8) - 0.0316) < 5e-5);
+  CHECK(std::fabs(hinge_after_push(1.6) - 1.5604) < 5e-5);
 }
 
 TEST_CASE("door observation, variables and action scaling") {
