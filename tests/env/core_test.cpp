@@ -71,6 +71,46 @@ TEST_CASE("every environment fills its schema's slots and validates actions") {
   }
 }
 
+// An environment that declares the driving variables wrongly.
+class MisdeclaredEnv final : public Env {
+ public:
+  explicit MisdeclaredEnv(std::vector<VariableDecl> decls, std::size_t slots)
+      : Env(Space::discrete(2), 1, slots) {
+    check_schema("driving", decls);
+  }
+  std::string_view name() const override { return "misdeclared"; }
+  double expert_reward() const override { return 0; }
+  double step_seconds() const override { return 1; }
+  std::span<const double> scene() const override { return {}; }
+  std::span<const double> state() const override { return {}; }
+  void restore_for_render(std::span<const double>, std::span<const double>) override {}
+
+ protected:
+  void do_reset(uint64_t) override {}
+  StepResult do_step(std::span<const double>) override { return {}; }
+};
+
+TEST_CASE("an environment whose variables differ from its schema is refused at construction") {
+  std::vector<VariableDecl> right = {
+      {"curr_x", 1}, {"curr_y", 1}, {"vx", 1}, {"vy", 1}, {"yaw", 1}, {"pitch", 1},
+      {"speed", 1}, {"collision", 1}, {"min_pos", 1}, {"angular_velocity_x", 1},
+      {"angular_velocity_y", 1}, {"angular_velocity_z", 1}, {"action_list", 4},
+      {"total_step_counter", 1}, {"episode_step_counter", 1}, {"distance", 1}};
+  CHECK_NOTHROW(MisdeclaredEnv(right, 19));
+  auto swapped = right;
+  std::swap(swapped[0], swapped[1]);
+  CHECK_THROWS_WITH_AS(MisdeclaredEnv(swapped, 19),
+                       "environment `driving` does not match envs/driving/schema.toml: variable 0 is "
+                       "`curr_y` (1 slots) in the environment, `curr_x` (1 slots) in the schema",
+                       std::logic_error);
+  auto short_list = right;
+  short_list[12].size = 3;
+  CHECK_THROWS_AS(MisdeclaredEnv(short_list, 19), std::logic_error);
+  right.pop_back();
+  CHECK_THROWS_WITH_AS(MisdeclaredEnv(right, 18), doctest::Contains("15 variables declared"), std::logic_error);
+  CHECK_THROWS_WITH_AS(MisdeclaredEnv(short_list, 18), doctest::Contains("variable 12"), std::logic_error);
+}
+
 // One episode's variables, concatenated, under a fixed action pattern.
 std::vector<double> episode_trace(Env& env, uint64_t seed, int steps) {
   env.reset(seed);
