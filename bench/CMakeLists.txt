@@ -7,3 +7,6 @@ target_link_libraries(bench_reward PRIVATE rv_compiler rv_envs rv_runtime nlohma
 target_include_directories(bench_reward PRIVATE "${PROJECT_SOURCE_DIR}")
 # The hand-written baseline is compiled as a careful engineer would: -O2, no fast-math.
 set_source_files_properties(handwritten_rewards.cpp PROPERTIES COMPILE_OPTIONS "-O2;-ffp-contract=off")
+
+add_executable(bench_envs bench_envs.cpp)
+target_link_libraries(bench_envs PRIVATE rv_environments rv_render)

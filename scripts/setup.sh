@@ -17,6 +17,10 @@ packages=(
   libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libdtl-dev
   # the JIT (links the shared libLLVM-16.so)
   llvm-16-dev
+  # environments: MuJoCo 2.2.2 (its CMake target names libqhull_r's headers);
+  # rendering offscreen on Mesa's llvmpipe (OSMesa), 2D drawing (Cairo),
+  # video encoding (the ffmpeg program)
+  libmujoco-dev libqhull-dev libosmesa6-dev libcairo2-dev ffmpeg
   # tests
   doctest-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
