@@ -1,16 +1,22 @@
 // The expert reward programs (envs/<name>/expert.rv), checked by the front
-// end and evaluated on the variables of recorded steps, equal the C++
-// expert reward of each environment; where the environment's own reward is
-// the expert reward (all but the humanoid, whose own reward is v4's), that
-// too. The programs are also the files `revolvec check` sees.
+// end, compiled by the JIT and evaluated on the variables of recorded steps,
+// equal the C++ expert reward of each environment (and the interpreter gives
+// the same bits); where the environment's own reward is the expert reward
+// (all but the humanoid, whose own reward is v4's), that too. The programs
+// are also the files `revolvec check` sees.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "envs/core/baseline_policy.h"
 #include "envs/core/trajectory.h"
+#include "compiler/diagnostics/render.h"
+#include "compiler/frontend.h"
 #include "envs/registry.h"
-#include "tests/env/reference_eval.h"
+#include "envs/schemas.h"
+#include "runtime/interp/interpreter.h"
+#include "runtime/jit/compiled_reward.h"
 
 namespace rv::envs {
 namespace {
@@ -18,8 +24,14 @@ namespace {
 TEST_CASE("expert.rv evaluated on recorded steps equals the C++ expert reward") {
   for (const EnvEntry& e : env_registry()) {
     CAPTURE(e.name);
-    checked::Program program = test::check_program(std::string(e.name) + "/expert.rv", std::string(e.expert_program));
+    FrontendResult checked = check_text(std::string(e.name) + "/expert.rv", std::string(e.expert_program),
+                                        builtin_schemas());
+    REQUIRE_MESSAGE(checked.ok(), render_text(checked.diags.sorted(), &*checked.source, std::string(e.name)));
+    const checked::Program& program = *checked.checked;
     CHECK(program.env == e.name);
+    CompiledReward jit = compile_reward(program);
+    Interpreter interp(program);
+    std::vector<double> out(jit.output_count()), ref(jit.output_count());
     std::unique_ptr<Env> env = e.make();
     bool scripted = e.name == "driving" || e.name == "loop" || e.name == "pendulum";
     Policy policy = make_baseline_policy(scripted ? "scripted" : "random", *env, 5);
@@ -30,7 +42,11 @@ TEST_CASE("expert.rv evaluated on recorded steps equals the C++ expert reward") 
     double lo = 1e300, hi = -1e300;
     for (std::size_t r = 1; r < t.records(); ++r) {
       replay->step(t.action(r));
-      double program_value = test::evaluate(program, t.variables_at(r));
+      std::span<const double> vars = t.variables_at(r);
+      jit.evaluate(vars.data(), out.data());
+      interp.evaluate(vars, ref);
+      CHECK(std::memcmp(out.data(), ref.data(), out.size() * sizeof(double)) == 0);
+      double program_value = out[0];
       double cpp = replay->expert_reward();
       CHECK(program_value == doctest::Approx(cpp).epsilon(1e-12));
       if (e.name != "humanoid") CHECK(t.rewards[r] == doctest::Approx(program_value).epsilon(1e-12));
