@@ -44,6 +44,8 @@ endif()
 find_package(CLI11 REQUIRED CONFIG)
 find_package(doctest REQUIRED CONFIG)
 
+find_package(Torch REQUIRED)  # sets TORCH_LIBRARIES for rl/ and the tests
+add_subdirectory(rl)
 add_subdirectory(cli)
 
 enable_testing()

@@ -10,3 +10,7 @@ set_source_files_properties(handwritten_rewards.cpp PROPERTIES COMPILE_OPTIONS "
 
 add_executable(bench_envs bench_envs.cpp)
 target_link_libraries(bench_envs PRIVATE rv_environments rv_render)
+
+add_executable(bench_rl bench_rl.cpp)
+target_link_libraries(bench_rl PRIVATE rv_trainer rv_rl rv_compiler rv_envs fmt::fmt nlohmann_json::nlohmann_json "${TORCH_LIBRARIES}")
+target_include_directories(bench_rl PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -29,4 +29,14 @@ else
   echo "(Python/numpy columns skipped: /usr/bin/python3 has no numpy)"
   "$build/bench/bench_reward"
 fi
+echo
+echo "## Training: updates/s, acting, end-to-end steps/s against a PyTorch reference"
+echo
+if /usr/bin/python3 -c 'import torch, numpy' 2>/dev/null; then
+  /usr/bin/python3 bench/rl_python.py > "$pyjson"
+  "$build/bench/bench_rl" --python "$pyjson"
+else
+  echo "(PyTorch columns skipped: /usr/bin/python3 has no torch)"
+  "$build/bench/bench_rl"
+fi
 rm -f "$pyjson"

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,16 @@ struct EvalArgs {
 };
 int run_eval(const EvalArgs& args);
 int run_compile(const EvalArgs& args);
+
+struct TrainArgs {
+  std::string file;
+  std::string out;
+  std::optional<std::string> env, config;
+  std::optional<uint64_t> steps, seed;
+  std::optional<int> threads;
+  std::vector<std::string> set;  // key=value overrides (rl/train_config.h)
+};
+int run_train(const TrainArgs& args);
 
 int run_explain(const std::optional<std::string>& code);
 int run_envs_list();

@@ -75,6 +75,17 @@ int main(int argc, char** argv) {
   compile_cmd->add_option("--schema", compile.schema, "Use a schema file of your own");
   add_color_option(compile_cmd, compile.color);
 
+  rv::cli::TrainArgs train;
+  CLI::App* train_cmd = app.add_subcommand("train", "Train a policy on a reward program (SAC or DQN)");
+  train_cmd->add_option("file", train.file, "Reward program (.rv)")->required();
+  train_cmd->add_option("--out", train.out, "Output directory (resumes from its checkpoint)")->required();
+  train_cmd->add_option("--env", train.env, "Environment (default: the one the program names)");
+  train_cmd->add_option("--steps", train.steps, "Environment steps of training");
+  train_cmd->add_option("--seed", train.seed, "Seed of everything random in the run");
+  train_cmd->add_option("--threads", train.threads, "LibTorch threads");
+  train_cmd->add_option("--config", train.config, "TOML file of training settings");
+  train_cmd->add_option("--set", train.set, "Override a setting: key=value (e.g. sac.batch_size=64)");
+
   std::optional<std::string> code;
   CLI::App* explain_cmd = app.add_subcommand("explain", "Explain a diagnostic code (or list them)");
   explain_cmd->add_option("code", code, "A code such as RV1005");
@@ -121,6 +132,7 @@ int main(int argc, char** argv) {
   if (diff_cmd->parsed()) return rv::cli::run_diff(diff);
   if (eval_cmd->parsed()) return rv::cli::run_eval(eval);
   if (compile_cmd->parsed()) return rv::cli::run_compile(compile);
+  if (train_cmd->parsed()) return rv::cli::run_train(train);
   if (explain_cmd->parsed()) return rv::cli::run_explain(code);
   if (envs_show->parsed()) return rv::cli::run_envs_show(env_name);
   if (envs_cmd->parsed()) return rv::cli::run_envs_list();

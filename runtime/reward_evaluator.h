@@ -26,6 +26,7 @@ class RewardEvaluator {
   // The last step's outputs (total first), after the policy.
   std::span<const double> outputs() const { return out_; }
   const std::vector<NonFiniteCounts>& nonfinite_counts() const { return counts_; }
+  void set_nonfinite_counts(std::vector<NonFiniteCounts> counts) { counts_ = std::move(counts); }
   uint64_t nonfinite_replacements() const;
   ComponentStats& stats() { return stats_; }
   const ComponentStats& stats() const { return stats_; }

@@ -21,12 +21,15 @@ packages=(
   # rendering offscreen on Mesa's llvmpipe (OSMesa), 2D drawing (Cairo),
   # video encoding (the ffmpeg program)
   libmujoco-dev libqhull-dev libosmesa6-dev libcairo2-dev ffmpeg
+  # training: LibTorch (CPU) on OpenBLAS (the OpenMP build: without it torch
+  # falls back to the reference BLAS, 20x slower); Eigen for acting
+  libtorch-dev libopenblas0-openmp libeigen3-dev
   # tests
   doctest-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
-  # benchmark baselines (/usr/bin/python3 with Debian's numpy)
-  python3-numpy
+  # benchmark baselines (/usr/bin/python3 with Debian's numpy and torch)
+  python3-numpy python3-torch
 )
 
 missing=()

@@ -42,3 +42,24 @@ revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)
 add_test(NAME env_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/env_cli_test.sh" $<TARGET_FILE:revolvec>
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# Training: replay, targets, agents, the loop (rl_unit) and four learning
+# tests of a minute or two each, separate so that ctest -j runs them side
+# by side.
+add_executable(rv_rl_tests
+  rl/main.cpp
+  rl/rl_test_support.cpp
+  rl/replay_test.cpp
+  rl/targets_test.cpp
+  rl/agent_test.cpp
+  rl/trainer_test.cpp
+  rl/learning_test.cpp)
+target_link_libraries(rv_rl_tests PRIVATE rv_trainer ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json doctest::doctest)
+target_include_directories(rv_rl_tests PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rv_rl_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME rl_unit COMMAND rv_rl_tests -tce=learning*)
+set_tests_properties(rl_unit PROPERTIES ENVIRONMENT "REVOLVEC_BIN=$<TARGET_FILE:revolvec>")
+add_test(NAME rl_learning_sac COMMAND rv_rl_tests "-tc=learning: SAC balances*")
+add_test(NAME rl_learning_sac_lr0 COMMAND rv_rl_tests "-tc=learning: SAC with*")
+add_test(NAME rl_learning_dqn COMMAND rv_rl_tests "-tc=learning: DQN drives*")
+add_test(NAME rl_learning_dqn_lr0 COMMAND rv_rl_tests "-tc=learning: DQN with*")

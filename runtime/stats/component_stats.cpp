@@ -91,4 +91,67 @@ std::string ComponentStats::to_json() const {
   return nlohmann::json{{"steps", steps_}, {"episodes", episodes_.size()}, {"outputs", outputs}}.dump();
 }
 
+namespace {
+
+nlohmann::json summary_state(const Summary& s) { return {s.min, s.max, s.sum, s.count}; }
+
+Summary summary_from(const nlohmann::json& j) {
+  auto real = [](const nlohmann::json& v, double fallback) { return v.is_number() ? v.get<double>() : fallback; };
+  Summary s;
+  s.min = real(j.at(0), std::numeric_limits<double>::infinity());
+  s.max = real(j.at(1), -std::numeric_limits<double>::infinity());
+  s.sum = real(j.at(2), 0.0);
+  s.count = j.at(3).get<uint64_t>();
+  return s;
+}
+
+nlohmann::json summaries_state(const std::vector<Summary>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Summary& s : v) a.push_back(summary_state(s));
+  return a;
+}
+
+std::vector<Summary> summaries_from(const nlohmann::json& j) {
+  std::vector<Summary> v;
+  for (const nlohmann::json& e : j) v.push_back(summary_from(e));
+  return v;
+}
+
+}  // namespace
+
+// Infinities (empty summaries) become null in JSON and come back as the
+// defaults above.
+std::string ComponentStats::state_json() const {
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const auto& ep : episodes_) episodes.push_back(summaries_state(ep));
+  nlohmann::json checkpoints = nlohmann::json::array();
+  for (const StatsCheckpoint& c : checkpoints_) {
+    checkpoints.push_back({c.episodes, c.steps, summaries_state(c.step_values), c.mean_episode_sum});
+  }
+  return nlohmann::json{{"names", names_}, {"every", checkpoint_every_}, {"steps", steps_},
+                        {"run", summaries_state(run_)}, {"episode", summaries_state(episode_)},
+                        {"interval", summaries_state(interval_)},
+                        {"interval_sums", interval_episode_sums_},
+                        {"interval_episodes", interval_episodes_}, {"episodes", episodes},
+                        {"checkpoints", checkpoints}}
+      .dump();
+}
+
+ComponentStats ComponentStats::from_state_json(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  ComponentStats s(j.at("names").get<std::vector<std::string>>(), j.at("every").get<uint64_t>());
+  s.steps_ = j.at("steps").get<uint64_t>();
+  s.run_ = summaries_from(j.at("run"));
+  s.episode_ = summaries_from(j.at("episode"));
+  s.interval_ = summaries_from(j.at("interval"));
+  s.interval_episode_sums_ = j.at("interval_sums").get<std::vector<double>>();
+  s.interval_episodes_ = j.at("interval_episodes").get<uint64_t>();
+  for (const nlohmann::json& ep : j.at("episodes")) s.episodes_.push_back(summaries_from(ep));
+  for (const nlohmann::json& c : j.at("checkpoints")) {
+    s.checkpoints_.push_back({c.at(0).get<uint64_t>(), c.at(1).get<uint64_t>(), summaries_from(c.at(2)),
+                              c.at(3).get<std::vector<double>>()});
+  }
+  return s;
+}
+
 }  // namespace rv

@@ -54,6 +54,9 @@ class ComponentStats {
 
   // The whole record as JSON text (for result files).
   std::string to_json() const;
+  // Exact state, including the open episode and interval (for checkpoints).
+  std::string state_json() const;
+  static ComponentStats from_state_json(const std::string& text);
 
  private:
   std::vector<std::string> names_;

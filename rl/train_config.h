@@ -1,0 +1,47 @@
+// Everything a training run is configured by, with the paper's settings as
+// defaults, and the one table that maps configuration keys to fields: TOML
+// files (`revolvec train --config FILE`) and `--set key=value` overrides both
+// go through it, so an unknown or mistyped key is an error that names the
+// nearest valid key, never silently ignored.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rl/dqn.h"
+#include "rl/sac.h"
+#include "runtime/nonfinite.h"
+
+namespace rv::rl {
+
+struct TrainConfig {
+  std::string env;                  // environment; empty: the one the program names
+  uint64_t steps = 100'000;         // environment steps of training
+  uint64_t seed = 0;                // seeds the weights, exploration, replay sampling and episodes
+  int threads = 1;                  // LibTorch intra-op threads (OpenBLAS follows)
+  int eval_episodes = 10;           // episodes of the deterministic policy after training
+  int record_episodes = 2;          // of those, saved as trajectories (eval_K.traj) for videos
+  uint64_t checkpoint_every = 50'000;  // steps between checkpoints (taken at episode ends; 0: none)
+  uint64_t log_every = 1000;        // steps between progress reports and curve rows
+  uint64_t stats_every = 10;        // episodes between component-statistics checkpoints
+  NonFiniteOptions nonfinite;       // what a NaN or infinite reward becomes
+  SacConfig sac;                    // for Box action spaces
+  DqnConfig dqn;                    // for Discrete action spaces
+};
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Applies one `key=value` (e.g. "sac.batch_size=64", "nonfinite.policy=zero").
+void set_config_value(TrainConfig& config, const std::string& assignment);
+// Applies a TOML file: top-level keys and [sac], [dqn], [nonfinite] tables.
+void load_config_file(TrainConfig& config, const std::string& path);
+// Every key, for `revolvec train --help-config` and the docs.
+std::vector<std::string> config_keys();
+// `key = value` lines of every setting (for result files and checkpoint
+// compatibility checks).
+std::string describe_config(const TrainConfig& config);
+
+}  // namespace rv::rl

@@ -1,0 +1,401 @@
+#include "rl/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "envs/core/fitness.h"
+#include "envs/core/trajectory.h"
+#include "envs/registry.h"
+#include "rl/agent.h"
+#include "runtime/reward_evaluator.h"
+
+namespace rv::rl {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+json number(double x) { return std::isfinite(x) ? json(x) : json(); }
+
+double mean_of(const std::deque<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string() + " (disk full?)");
+  }
+  fs::rename(tmp, path);
+}
+
+// Where a training step's time goes (seconds, this process only).
+struct Timing {
+  double act = 0, env = 0, reward = 0, learn = 0;
+};
+
+// What the loop tracks besides the learner, all of it checkpointed.
+struct Progress {
+  uint64_t step = 0, episodes = 0;
+  double wall_before = 0;  // seconds spent before a resume
+  std::size_t curve_rows = 0;
+  std::vector<double> fitness, program_returns, env_returns, lengths;  // per training episode
+};
+
+class Run {
+ public:
+  Run(const checked::Program& p, const std::string& text, const TrainConfig& c, const fs::path& out,
+      const std::function<void(const TrainProgress&)>& report)
+      : program_(p), text_(text), cfg_(c), out_(out), report_(report),
+        env_name_(c.env.empty() ? p.env : c.env), env_(envs::make_env(env_name_)),
+        reward_(compile_reward(p, {OptLevel::O2})), evaluator_(reward_, c.nonfinite, c.stats_every),
+        meter_(envs::make_fitness_meter(env_name_)), rng_(c.seed) {
+    if (program_.slot_count != env_->variable_count()) {
+      throw std::runtime_error("the program reads " + std::to_string(program_.slot_count) +
+                               " variable slots but `" + env_name_ + "` has " +
+                               std::to_string(env_->variable_count()));
+    }
+    set_torch_threads(c.threads);
+    agent_ = make_agent(env_->action_space(), env_->observation_size(), c.sac, c.dqn, c.seed);
+    obs_.resize(env_->observation_size());
+    next_obs_.resize(obs_.size());
+    action_.resize(env_->action_space().action_size());
+  }
+
+  TrainOutcome execute();
+
+ private:
+  const checked::Program& program_;
+  const std::string& text_;
+  TrainConfig cfg_;
+  fs::path out_;
+  std::function<void(const TrainProgress&)> report_;
+  std::string env_name_;
+  std::unique_ptr<envs::Env> env_;
+  CompiledReward reward_;
+  RewardEvaluator evaluator_;
+  std::unique_ptr<envs::FitnessMeter> meter_;
+  std::unique_ptr<Agent> agent_;
+  Rng rng_;
+  Progress p_;
+  std::vector<float> obs_, next_obs_;
+  std::vector<double> action_;
+  double episode_program_ = 0, episode_env_ = 0;
+  int episode_length_ = 0;
+  uint64_t last_checkpoint_ = 0;
+  uint64_t start_step_ = 0;  // the step this process started (or resumed) at
+  std::ofstream curve_;
+  Clock::time_point started_ = Clock::now();
+  double blas_gflops_ = 0;
+  std::vector<std::string> warnings_;
+  Timing timing_;
+
+  uint64_t episode_seed(uint64_t k) const { return cfg_.seed * 1000003ull + k; }
+  uint64_t eval_seed(uint64_t k) const { return cfg_.seed * 1000003ull + 1000000000ull + k; }
+  double seconds() const {
+    return p_.wall_before + std::chrono::duration<double>(Clock::now() - started_).count();
+  }
+  std::string fingerprint() const { return checked::dump(program_) + describe_config(cfg_); }
+
+  static void to_float(std::span<const double> in, std::vector<float>& out) {
+    for (std::size_t k = 0; k < in.size(); ++k) out[k] = static_cast<float>(in[k]);
+  }
+
+  void begin_episode() {
+    env_->reset(episode_seed(p_.episodes));
+    meter_->begin_episode();
+    to_float(env_->observation(), obs_);
+    episode_program_ = episode_env_ = 0;
+    episode_length_ = 0;
+  }
+
+  void step_once();
+  void end_episode();
+  void log_row();
+  void open_curve(bool resumed);
+  bool try_resume();
+  void save_checkpoint();
+  json evaluate();
+  json result_json(const std::string& status, const std::string& error, const json& eval);
+};
+
+std::string fmt_gflops(double gflops) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", gflops);
+  return std::string("a 256x393x256 matmul runs at ") + buf +
+         " GFLOP/s, the speed of the reference BLAS: training will be about 20x slower than with "
+         "OpenBLAS (install libopenblas0-openmp; scripts/setup.sh does)";
+}
+
+double since(Clock::time_point& t) {
+  Clock::time_point now = Clock::now();
+  double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+void Run::step_once() {
+  Clock::time_point t = Clock::now();
+  agent_->act(obs_, action_, false, rng_);
+  timing_.act += since(t);
+  envs::StepResult r = env_->step(action_);
+  timing_.env += since(t);
+  double reward = evaluator_.step(env_->variables());
+  timing_.reward += since(t);
+  meter_->observe(*env_, r);
+  to_float(env_->observation(), next_obs_);
+  agent_->store(obs_, action_, static_cast<float>(reward), next_obs_, r.terminated);
+  episode_program_ += reward;
+  episode_env_ += env_->reward();
+  ++episode_length_;
+  ++p_.step;
+  t = Clock::now();
+  agent_->train(static_cast<double>(p_.step) / static_cast<double>(cfg_.steps), rng_);
+  timing_.learn += since(t);
+  obs_.swap(next_obs_);
+  if (r.done()) end_episode();
+}
+
+void Run::end_episode() {
+  evaluator_.end_episode();
+  p_.fitness.push_back(meter_->episode_fitness());
+  p_.program_returns.push_back(episode_program_);
+  p_.env_returns.push_back(episode_env_);
+  p_.lengths.push_back(episode_length_);
+  ++p_.episodes;
+  if (cfg_.checkpoint_every && p_.step - last_checkpoint_ >= cfg_.checkpoint_every) save_checkpoint();
+  begin_episode();
+}
+
+std::deque<double> last10(const std::vector<double>& v) {
+  return {v.end() - static_cast<long>(std::min<std::size_t>(10, v.size())), v.end()};
+}
+
+void Run::log_row() {
+  double elapsed = std::chrono::duration<double>(Clock::now() - started_).count();
+  TrainProgress tp{p_.step, cfg_.steps, p_.episodes, 0, mean_of(last10(p_.program_returns)),
+                   mean_of(last10(p_.fitness)), 0};
+  tp.steps_per_second = elapsed > 0 ? static_cast<double>(p_.step - start_step_) / elapsed : 0;
+  tp.eta_seconds = tp.steps_per_second > 0 ? static_cast<double>(cfg_.steps - p_.step) / tp.steps_per_second : 0;
+  curve_ << p_.step << ',' << p_.episodes << ',' << tp.steps_per_second << ',' << tp.recent_return << ','
+         << mean_of(last10(p_.env_returns)) << ',' << tp.recent_fitness << ',' << mean_of(last10(p_.lengths));
+  for (const auto& [k, v] : agent_->stats()) curve_ << ',' << v;
+  curve_ << '\n';
+  curve_.flush();
+  ++p_.curve_rows;
+  if (report_) report_(tp);
+}
+
+void Run::open_curve(bool resumed) {
+  fs::path path = out_ / "curve.csv";
+  if (resumed) {  // drop rows written after the checkpoint
+    std::ifstream in(path);
+    std::string line, kept;
+    for (std::size_t k = 0; k <= p_.curve_rows && std::getline(in, line); ++k) kept += line + "\n";
+    write_file_atomically(path, kept);
+    curve_.open(path, std::ios::app);
+    return;
+  }
+  curve_.open(path, std::ios::trunc);
+  curve_ << "step,episodes,steps_per_second,program_return,env_return,fitness,length";
+  for (const auto& [k, v] : agent_->stats()) curve_ << ',' << k;
+  curve_ << '\n';
+  if (!curve_) throw std::runtime_error("cannot write " + path.string());
+}
+
+// The checkpoint is written beside the old one and swapped in by renames, so
+// a kill at any moment leaves a complete checkpoint (new or old).
+void Run::save_checkpoint() {
+  fs::path dir = out_ / "checkpoint", fresh = out_ / "checkpoint.new", old = out_ / "checkpoint.old";
+  fs::remove_all(fresh);
+  agent_->save_checkpoint(fresh.string());
+  Rng::State r = rng_.state();
+  json state{{"fingerprint", fingerprint()}, {"step", p_.step}, {"episodes", p_.episodes},
+             {"wall", seconds()}, {"curve_rows", p_.curve_rows},
+             {"rng", {r.s[0], r.s[1], r.s[2], r.s[3], r.spare, r.has_spare}},
+             {"agent", agent_->extra_state()}, {"fitness", p_.fitness},
+             {"program_returns", p_.program_returns}, {"env_returns", p_.env_returns},
+             {"lengths", p_.lengths}, {"stats", evaluator_.stats().state_json()},
+             {"total_steps", env_->total_steps()}};
+  json counts = json::array();
+  for (const NonFiniteCounts& c : evaluator_.nonfinite_counts()) counts.push_back({c.nan, c.pos_inf, c.neg_inf});
+  state["nonfinite"] = counts;
+  write_file_atomically(fresh / "trainer.json", state.dump());
+  fs::remove_all(old);
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(fresh, dir);
+  fs::remove_all(old);
+  last_checkpoint_ = p_.step;
+}
+
+bool Run::try_resume() {
+  fs::path dir = out_ / "checkpoint";
+  if (!fs::exists(dir / "trainer.json") && fs::exists(out_ / "checkpoint.old" / "trainer.json")) {
+    dir = out_ / "checkpoint.old";  // killed in the middle of the swap
+  }
+  std::ifstream in(dir / "trainer.json");
+  if (!in) return false;
+  json s = json::parse(in);
+  if (s.at("fingerprint").get<std::string>() != fingerprint()) {
+    throw std::runtime_error(out_.string() + " holds a checkpoint of another program or configuration;"
+                             " use a new --out directory");
+  }
+  agent_->load_checkpoint(dir.string());
+  agent_->set_extra_state(s.at("agent").get<std::vector<double>>());
+  auto r = s.at("rng");
+  rng_.set_state({{r[0].get<uint64_t>(), r[1].get<uint64_t>(), r[2].get<uint64_t>(), r[3].get<uint64_t>()},
+                  r[4].get<double>(), r[5].get<bool>()});
+  p_.step = s.at("step").get<uint64_t>();
+  p_.episodes = s.at("episodes").get<uint64_t>();
+  p_.wall_before = s.at("wall").get<double>();
+  p_.curve_rows = s.at("curve_rows").get<std::size_t>();
+  p_.fitness = s.at("fitness").get<std::vector<double>>();
+  p_.program_returns = s.at("program_returns").get<std::vector<double>>();
+  p_.env_returns = s.at("env_returns").get<std::vector<double>>();
+  p_.lengths = s.at("lengths").get<std::vector<double>>();
+  evaluator_.stats() = ComponentStats::from_state_json(s.at("stats").get<std::string>());
+  std::vector<NonFiniteCounts> counts;
+  for (const json& c : s.at("nonfinite")) counts.push_back({c[0].get<uint64_t>(), c[1].get<uint64_t>(), c[2].get<uint64_t>()});
+  evaluator_.set_nonfinite_counts(counts);
+  env_->set_total_steps(s.at("total_steps").get<uint64_t>());
+  last_checkpoint_ = start_step_ = p_.step;
+  return true;
+}
+
+// Deterministic-policy episodes scored by the fitness function; the first
+// record_episodes of them are saved as trajectories.
+json Run::evaluate() {
+  std::unique_ptr<envs::Env> env = envs::make_env(env_name_);
+  std::unique_ptr<envs::FitnessMeter> meter = envs::make_fitness_meter(env_name_);
+  std::vector<double> out(reward_.output_count()), fitness, returns, env_returns, lengths;
+  std::vector<NonFiniteCounts> counts(out.size());
+  json trajectories = json::array();
+  std::vector<float> obs(env->observation_size());
+  std::vector<double> action(env->action_space().action_size());
+  for (int k = 0; k < cfg_.eval_episodes; ++k) {
+    uint64_t before = env->total_steps();
+    env->reset(eval_seed(static_cast<uint64_t>(k)));
+    meter->begin_episode();
+    envs::Trajectory t = envs::Trajectory::begin(*env, eval_seed(static_cast<uint64_t>(k)), before);
+    double ret = 0, env_ret = 0;
+    while (!env->episode_over()) {
+      to_float(env->observation(), obs);
+      agent_->act(obs, action, true, rng_);
+      envs::StepResult r = env->step(action);
+      meter->observe(*env, r);
+      reward_.evaluate(env->variables().data(), out.data());
+      apply_nonfinite_policy(out, {NonFinitePolicy::Bound, cfg_.nonfinite.bound}, counts);
+      ret += out[0];
+      env_ret += env->reward();
+      if (k < cfg_.record_episodes) t.record(*env, action, r);
+    }
+    fitness.push_back(meter->episode_fitness());
+    returns.push_back(ret);
+    env_returns.push_back(env_ret);
+    lengths.push_back(env->episode_step());
+    if (k < cfg_.record_episodes) {
+      std::string name = "eval_" + std::to_string(k) + ".traj";
+      envs::save_trajectory(t, (out_ / name).string());
+      trajectories.push_back(name);
+    }
+  }
+  return {{"episodes", cfg_.eval_episodes}, {"fitness", fitness}, {"returns", returns},
+          {"env_returns", env_returns}, {"lengths", lengths},
+          {"mean_fitness", envs::mean_fitness(fitness)}, {"trajectories", trajectories}};
+}
+
+json Run::result_json(const std::string& status, const std::string& error, const json& eval) {
+  double wall = seconds();
+  json nonfinite = json::object();
+  const std::vector<std::string>& names = reward_.output_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const NonFiniteCounts& c = evaluator_.nonfinite_counts()[k];
+    nonfinite[names[k]] = {{"nan", c.nan}, {"pos_inf", c.pos_inf}, {"neg_inf", c.neg_inf}};
+  }
+  json r{{"status", status}, {"env", env_name_}, {"algorithm", agent_->name()}, {"steps", p_.step},
+         {"seed", cfg_.seed}, {"program", text_}, {"config", describe_config(cfg_)},
+         {"episodes", p_.episodes}, {"updates", agent_->updates()},
+         {"component_stats", json::parse(evaluator_.stats().to_json())},
+         {"nonfinite", {{"replacements", evaluator_.nonfinite_replacements()}, {"per_output", nonfinite}}},
+         {"training", {{"fitness_last10", mean_of(last10(p_.fitness))},
+                       {"program_return_last10", mean_of(last10(p_.program_returns))},
+                       {"env_return_last10", mean_of(last10(p_.env_returns))}}},
+         {"steps_per_second", wall > 0 ? static_cast<double>(p_.step) / wall : 0.0},
+         {"wall_seconds", wall}, {"blas_gflops", number(blas_gflops_)}, {"curve", "curve.csv"},
+         {"time_breakdown", {{"act", timing_.act}, {"env", timing_.env}, {"reward", timing_.reward},
+                             {"learn", timing_.learn}}}};
+  if (!error.empty()) r["error"] = error;
+  if (!warnings_.empty()) r["warnings"] = warnings_;
+  if (!eval.is_null()) {
+    r["fitness"] = eval["mean_fitness"];
+    r["evaluation"] = eval;
+    r["trajectories"] = eval["trajectories"];
+    r["policy"] = "policy.pt";
+  }
+  return r;
+}
+
+TrainOutcome Run::execute() {
+  TrainOutcome outcome;
+  fs::create_directories(out_);
+  blas_gflops_ = measure_matmul_gflops();
+  if (blas_gflops_ < kSlowBlasGflops) {
+    warnings_.push_back(fmt_gflops(blas_gflops_));
+    std::cerr << "revolvec train: warning: " << warnings_.back() << "\n";
+  }
+  outcome.resumed = try_resume();
+  open_curve(outcome.resumed);
+  begin_episode();
+  started_ = Clock::now();
+  try {
+    while (p_.step < cfg_.steps) {
+      step_once();
+      if (cfg_.log_every && p_.step % cfg_.log_every == 0) log_row();
+    }
+    evaluator_.stats().checkpoint();
+    json eval = evaluate();
+    agent_->save_policy((out_ / "policy.pt").string());
+    write_file_atomically(out_ / "result.json", result_json("ok", "", eval).dump(2));
+    fs::remove_all(out_ / "checkpoint");
+    outcome.ok = true;
+    outcome.fitness = eval["mean_fitness"].get<double>();
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+    write_file_atomically(out_ / "result.json", result_json("failed", outcome.error, json()).dump(2));
+  }
+  return outcome;
+}
+
+}  // namespace
+
+TrainOutcome train(const checked::Program& program, const std::string& program_text,
+                   const TrainConfig& config, const std::string& out_dir,
+                   const std::function<void(const TrainProgress&)>& report) {
+  try {
+    Run run(program, program_text, config, out_dir, report);
+    return run.execute();
+  } catch (const std::exception& e) {  // before the run could start: still leave a result file
+    try {
+      fs::create_directories(out_dir);
+      write_file_atomically(fs::path(out_dir) / "result.json",
+                            json{{"status", "failed"}, {"error", e.what()}, {"program", program_text}}.dump(2));
+    } catch (const std::exception&) {
+    }
+    return TrainOutcome{false, e.what(), 0, false};
+  }
+}
+
+}  // namespace rv::rl
