@@ -44,6 +44,7 @@ endif()
 find_package(CLI11 REQUIRED CONFIG)
 find_package(doctest REQUIRED CONFIG)
 
+add_subdirectory(evolution)
 add_subdirectory(cli)
 
 enable_testing()

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/evolve_commands.h"
 
 namespace {
 
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("after", diff.after, "The child program")->required();
   diff_cmd->add_option("--format", diff.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   add_color_option(diff_cmd, diff.color);
+  std::optional<std::string> diff_run;
+  diff_cmd->add_option("--run", diff_run, "Compare two individuals (ids as before/after) of this run");
 
   rv::cli::EvalArgs eval;
   CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate a reward program on variables given as JSON");
@@ -109,6 +112,24 @@ int main(int argc, char** argv) {
   builtins_cmd->add_option("--format", builtins_format, "text or markdown")
       ->check(CLI::IsMember({"text", "markdown"}));
 
+  rv::cli::EvolveArgs evolve;
+  CLI::App* evolve_cmd = app.add_subcommand("evolve", "Evolve reward programs (a run configuration, or --resume RUN)");
+  evolve_cmd->add_option("config", evolve.config, "Run configuration (TOML)");
+  evolve_cmd->add_option("--set", evolve.set, "Override a setting: section.key=value (repeatable)");
+  evolve_cmd->add_option("--resume", evolve.resume, "Continue the run in this directory");
+  evolve_cmd->add_option("--run-dir", evolve.run_dir, "Create the run here instead of run.directory/run.name");
+  evolve_cmd->add_flag("--plain", evolve.plain, "Print progress lines instead of redrawing on a terminal");
+  evolve_cmd->add_option("--interval", evolve.interval, "Seconds between progress lines")->check(CLI::PositiveNumber);
+
+  rv::cli::RunsArgs runs;
+  CLI::App* runs_cmd = app.add_subcommand("runs", "Inspect evolution runs: list, show, best, lineage, close-round");
+  runs_cmd->add_option("action", runs.action, "list, show, best, lineage or close-round")
+      ->required()->check(CLI::IsMember({"list", "show", "best", "lineage", "close-round"}));
+  runs_cmd->add_option("run", runs.run, "The run directory (list: the directory holding runs)");
+  runs_cmd->add_option("--individual", runs.individual, "lineage: of this individual (default: the best)");
+  runs_cmd->add_option("--emit", runs.emit, "best: write the best program to this file (- for stdout)");
+  runs_cmd->add_flag("--json", runs.json, "show: as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -118,7 +139,24 @@ int main(int argc, char** argv) {
 
   if (check_cmd->parsed()) return rv::cli::run_check(check);
   if (fmt_cmd->parsed()) return rv::cli::run_fmt(fmt);
+  if (diff_cmd->parsed() && diff_run) {
+    try {
+      return rv::cli::run_diff_individuals(*diff_run, std::stoll(diff.before), std::stoll(diff.after),
+                                           diff.format == "json", rv::cli::use_color(diff.color, false));
+    } catch (const std::logic_error&) {
+      std::fprintf(stderr, "revolvec diff --run: give two individual ids\n");
+      return 2;
+    }
+  }
   if (diff_cmd->parsed()) return rv::cli::run_diff(diff);
+  if (evolve_cmd->parsed()) return rv::cli::run_evolve(evolve);
+  if (runs_cmd->parsed()) {
+    if (runs.action != "list" && runs.run.empty()) {
+      std::fprintf(stderr, "revolvec runs %s: give the run directory\n", runs.action.c_str());
+      return 2;
+    }
+    return rv::cli::run_runs(runs);
+  }
   if (eval_cmd->parsed()) return rv::cli::run_eval(eval);
   if (compile_cmd->parsed()) return rv::cli::run_compile(compile);
   if (explain_cmd->parsed()) return rv::cli::run_explain(code);

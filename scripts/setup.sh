@@ -21,8 +21,10 @@ packages=(
   # rendering offscreen on Mesa's llvmpipe (OSMesa), 2D drawing (Cairo),
   # video encoding (the ffmpeg program)
   libmujoco-dev libqhull-dev libosmesa6-dev libcairo2-dev ffmpeg
-  # tests
-  doctest-dev
+  # the evolution loop: run database (SQLite), the LLM client (libcurl)
+  libsqlite3-dev libcurl4-openssl-dev
+  # tests (cpp-httplib: the fake OpenAI-compatible server of the evolution tests)
+  doctest-dev libcpp-httplib-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # benchmark baselines (/usr/bin/python3 with Debian's numpy)

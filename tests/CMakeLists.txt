@@ -42,3 +42,31 @@ revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)
 add_test(NAME env_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/env_cli_test.sh" $<TARGET_FILE:revolvec>
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The evolution loop (tests/evolution/): configuration, run database,
+# sampling, selection, migration, offline operators, the LLM client and
+# repair loop against a fake OpenAI-compatible server, feedback modes, and
+# whole runs with a fake trainer (kill -9 and resume included).
+add_executable(rv_fake_trainer evolution/fake_trainer.cpp)
+target_link_libraries(rv_fake_trainer PRIVATE rv_compiler rv_envs rv_environments rv_runtime
+  nlohmann_json::nlohmann_json fmt::fmt)
+revolvec_warnings(rv_fake_trainer)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_executable(rv_evolution_tests
+  evolution/main.cpp
+  evolution/support.cpp
+  evolution/fake_llm_server.cpp
+  evolution/config_test.cpp
+  evolution/algorithm_test.cpp
+  evolution/offline_test.cpp
+  evolution/llm_test.cpp
+  evolution/run_test.cpp
+  evolution/kill_test.cpp)
+target_link_libraries(rv_evolution_tests PRIVATE rv_evolution PkgConfig::HTTPLIB doctest::doctest)
+target_compile_definitions(rv_evolution_tests PRIVATE
+  REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/evolution_tmp")
+add_dependencies(rv_evolution_tests revolvec rv_fake_trainer)
+revolvec_warnings(rv_evolution_tests)
+add_test(NAME evolution COMMAND rv_evolution_tests)

@@ -1,0 +1,217 @@
+// `revolvec runs list|show|best|lineage|close-round` and
+// `revolvec diff --run RUN A B`: reading runs (while they run, too: the
+// database is opened read-mostly in WAL mode).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "cli/evolve_commands.h"
+#include "compiler/diff/program_diff.h"
+#include "compiler/frontend.h"
+#include "envs/schemas.h"
+#include "evolution/feedback/human_feedback.h"
+#include "evolution/run/config.h"
+#include "evolution/run/run_dir.h"
+#include "evolution/store/run_db.h"
+
+namespace rv::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rv::evo;
+using nlohmann::json;
+
+std::string fit(const std::optional<double>& f) { return f ? fmt::format("{:.4g}", *f) : "-"; }
+
+std::optional<Individual> best_of(RunDb& db) {
+  std::optional<Individual> best;
+  for (Individual& i : db.all()) {
+    if (i.status == Status::Rated && i.fitness && (!best || *i.fitness > *best->fitness)) best = std::move(i);
+  }
+  return best;
+}
+
+struct CompileRates {
+  int proposals = 0, first_try = 0, after_repair = 0;
+};
+
+CompileRates compile_rates(const std::vector<Individual>& all) {
+  CompileRates r;
+  for (const Individual& i : all) {
+    if (!i.compiled_first_try) continue;
+    ++r.proposals;
+    r.first_try += *i.compiled_first_try;
+    r.after_repair += i.status != Status::Invalid;
+  }
+  return r;
+}
+
+json individual_json(const Individual& i) {
+  return {{"id", i.id}, {"generation", i.generation}, {"slot", i.slot}, {"attempt", i.attempt},
+          {"island", i.island}, {"operator", i.op}, {"parents", i.parents}, {"status", status_name(i.status)},
+          {"raw_fitness", i.raw_fitness ? json(*i.raw_fitness) : json()},
+          {"fitness", i.fitness ? json(*i.fitness) : json()},
+          {"selected", i.selected ? json(*i.selected) : json()}, {"note", i.operator_note}, {"error", i.error},
+          {"llm_calls", i.llm_calls}, {"llm_tokens", i.llm_tokens}, {"train_dir", i.train_dir}};
+}
+
+int show(RunDb& db, const std::string& run, bool as_json) {
+  std::vector<Individual> all = db.all();
+  CompileRates rates = compile_rates(all);
+  if (as_json) {
+    json j{{"run", run}, {"individuals", json::array()}, {"llm_calls", db.llm_call_count()},
+           {"llm_tokens", db.llm_token_count()},
+           {"compile_rates", {{"proposals", rates.proposals}, {"first_try", rates.first_try},
+                              {"after_repair", rates.after_repair}}}};
+    for (const Individual& i : all) j["individuals"].push_back(individual_json(i));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  RunConfig c = parse_config(db.meta("config"), run + "/config.toml");
+  fmt::print("run {}: {} on {}, {} operator, {} feedback, N={} K={} I={} p_m={}\n", run, strategy_name(c.run.strategy),
+             c.run.env, operator_name(c.op), feedback_name(c.feedback.mode), c.run.generations,
+             c.run.individuals, c.run.islands, c.run.mutation_probability);
+  Statement g = db.db().prepare("SELECT generation, phase, best, mean, trained, failed FROM generations ORDER BY generation");
+  fmt::print("\n{:>10}  {:<10} {:>9} {:>9} {:>7} {:>6}\n", "generation", "phase", "best", "mean", "trained", "failed");
+  while (g.step()) {
+    fmt::print("{:>10}  {:<10} {:>9} {:>9} {:>7} {:>6}\n", g.integer(0), g.text(1), fit(g.optional_real(2)),
+               fit(g.optional_real(3)), g.is_null(4) ? 0 : g.integer(4), g.is_null(5) ? 0 : g.integer(5));
+  }
+  fmt::print("\n{:>4} {:>3} {:>4} {:>6} {:<26} {:<9} {:>9} {:>9} {:>4}  parents\n", "id", "gen", "slot", "island",
+             "operator", "status", "fitness", "raw", "sel");
+  for (const Individual& i : all) {
+    fmt::print("{:>4} {:>3} {:>4} {:>6} {:<26} {:<9} {:>9} {:>9} {:>4}  {}\n", i.id, i.generation, i.slot, i.island,
+               i.op, status_name(i.status), fit(i.fitness), fit(i.raw_fitness),
+               i.selected ? (*i.selected ? "yes" : "no") : "-", fmt::join(i.parents, ","));
+    if (i.status == Status::Failed) fmt::print("       error: {}\n", i.error.substr(0, i.error.find('\n')));
+  }
+  if (rates.proposals > 0) {
+    fmt::print("\nLLM: {} calls, {} tokens; programs that checked: {} of {} on the first reply ({:.0f}%), {} after "
+               "repair ({:.0f}%)\n", db.llm_call_count(), db.llm_token_count(), rates.first_try, rates.proposals,
+               100.0 * rates.first_try / rates.proposals, rates.after_repair, 100.0 * rates.after_repair / rates.proposals);
+  }
+  return 0;
+}
+
+int best(RunDb& db, const std::optional<std::string>& emit) {
+  std::optional<Individual> b = best_of(db);
+  if (!b) {
+    std::cerr << "revolvec runs best: no individual of this run has a fitness yet\n";
+    return 1;
+  }
+  if (emit) {
+    if (*emit == "-") std::cout << b->program;
+    else write_file_atomic(*emit, b->program);
+    if (*emit != "-") fmt::print(stderr, "wrote individual {} (fitness {:.6g}) to {}\n", b->id, *b->fitness, *emit);
+    return 0;
+  }
+  fmt::print("best: individual {} (generation {}, island {}, {}), fitness {:.6g}{}\n", b->id, b->generation, b->island,
+             b->op, *b->fitness, b->raw_fitness ? fmt::format(" (automatic fitness {:.6g})", *b->raw_fitness) : "");
+  if (!b->train_dir.empty()) fmt::print("training: {}\n", b->train_dir);
+  if (!b->feedback.empty()) fmt::print("feedback:\n{}\n", b->feedback);
+  fmt::print("\n{}", b->program);
+  return 0;
+}
+
+void print_lineage(RunDb& db, int64_t id, int depth, std::map<int64_t, bool>& seen) {
+  std::optional<Individual> i = db.find(id);
+  if (!i) return;
+  fmt::print("{}#{} gen {} {} fitness {}{}{}\n", std::string(static_cast<std::size_t>(depth) * 2, ' '), i->id,
+             i->generation, i->op, fit(i->fitness), i->operator_note.empty() ? "" : ": ", i->operator_note);
+  if (seen[id]) return;
+  seen[id] = true;
+  for (int64_t p : i->parents) print_lineage(db, p, depth + 1, seen);
+}
+
+int list_runs(const std::string& root) {
+  if (!fs::is_directory(root)) {
+    std::cerr << "revolvec runs list: no directory " << root << "\n";
+    return 2;
+  }
+  fmt::print("{:<32} {:<9} {:<15} {:>11} {:>9}\n", "run", "env", "strategy", "generations", "best");
+  for (const auto& e : fs::directory_iterator(root)) {
+    if (!fs::exists(e.path() / "run.db")) continue;
+    try {
+      RunDb db = RunDb::open((e.path() / "run.db").string());
+      RunConfig c = parse_config(db.meta("config"), "config");
+      Statement s = db.db().prepare("SELECT COUNT(*) FROM generations WHERE phase = 'done'");
+      s.step();
+      std::optional<Individual> b = best_of(db);
+      fmt::print("{:<32} {:<9} {:<15} {:>5} of {:<3} {:>9}\n", e.path().filename().string(), c.run.env,
+                 strategy_name(c.run.strategy), s.integer(0), c.run.generations, b ? fit(b->fitness) : "-");
+    } catch (const std::exception& ex) {
+      fmt::print("{:<32} (unreadable: {})\n", e.path().filename().string(), ex.what());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_runs(const RunsArgs& args) {
+  try {
+    if (args.action == "list") return list_runs(args.run.empty() ? "runs" : args.run);
+    RunDir dir(args.run);
+    RunDb db = RunDb::open(dir.db_path());
+    if (args.action == "show") return show(db, dir.root(), args.json);
+    if (args.action == "best") return best(db, args.emit);
+    if (args.action == "lineage") {
+      std::optional<Individual> start = args.individual ? db.find(*args.individual) : best_of(db);
+      if (!start) {
+        std::cerr << "revolvec runs lineage: no such individual\n";
+        return 1;
+      }
+      std::map<int64_t, bool> seen;
+      print_lineage(db, start->id, 0, seen);
+      return 0;
+    }
+    if (args.action == "close-round") {
+      std::optional<FeedbackRound> round = open_feedback_round(db);
+      if (!round) {
+        std::cerr << "revolvec runs close-round: no feedback round is open\n";
+        return 1;
+      }
+      close_round_with_elo(db, round->generation);
+      fmt::print("closed feedback round {} ({} comparisons in the run)\n", round->generation, comparisons(db).size());
+      return 0;
+    }
+    std::cerr << "revolvec runs: unknown action " << args.action << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "revolvec runs " << args.action << ": " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int run_diff_individuals(const std::string& run, int64_t a, int64_t b, bool as_json, bool color) {
+  try {
+    RunDir dir(run);
+    RunDb db = RunDb::open(dir.db_path());
+    std::optional<Individual> x = db.find(a), y = db.find(b);
+    if (!x || !y) {
+      std::cerr << fmt::format("revolvec diff: the run has no individual {}\n", !x ? a : b);
+      return 2;
+    }
+    FrontendOptions o;
+    o.check = false;
+    FrontendResult px = check_text(fmt::format("#{}", a), x->program, envs::builtin_schemas(), o);
+    FrontendResult py = check_text(fmt::format("#{}", b), y->program, envs::builtin_schemas(), o);
+    if (!px.syntax || !py.syntax) {
+      std::cerr << "revolvec diff: an individual has no program (it was invalid)\n";
+      return 2;
+    }
+    ProgramDiff d = diff_programs(*px.syntax, *py.syntax);
+    DiffRenderOptions r{color, fmt::format("#{} ({})", a, x->op), fmt::format("#{} ({})", b, y->op)};
+    std::cout << (as_json ? render_diff_json(d, r) + "\n" : render_diff_text(d, r));
+    return d.identical() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "revolvec diff: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace rv::cli

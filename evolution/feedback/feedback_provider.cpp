@@ -1,0 +1,198 @@
+#include "evolution/feedback/feedback_provider.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "envs/core/trajectory.h"
+#include "envs/registry.h"
+#include "envs/render/trajectory_video.h"
+#include "evolution/algorithm/sampling.h"
+#include "evolution/execute/training_result.h"
+#include "evolution/feedback/human_feedback.h"
+#include "evolution/feedback/stats_text.h"
+
+namespace rv::evo {
+
+namespace {
+
+std::vector<Individual> trained(RunDb& db, int g) {
+  std::vector<Individual> out;
+  for (Individual& i : db.generation(g)) {
+    if (i.status == Status::Trained) out.push_back(std::move(i));
+  }
+  return out;
+}
+
+std::string stats_of(const Individual& i) {
+  if (i.result.empty()) return "";
+  auto j = nlohmann::json::parse(i.result, nullptr, false);
+  if (j.is_discarded() || !j.contains("component_stats")) return "";
+  return j["component_stats"].dump();
+}
+
+// Copies a closed round's ratings into the individuals; the generation's
+// trained individuals become `rated`.
+void apply_ratings(RunDb& db, int g) {
+  db.db().transaction([&] {
+    for (const HumanRating& r : round_ratings(db, g)) {
+      std::optional<Individual> i = db.find(r.individual);
+      if (!i) continue;
+      i->fitness = r.fitness;
+      i->feedback = r.feedback;
+      if (i->generation == g && i->status == Status::Trained) i->status = Status::Rated;
+      db.update(*i);
+    }
+    for (Individual& i : trained(db, g)) {  // trained but absent from the ratings
+      i.fitness = 1500.0;
+      i.feedback = "No human judgement.";
+      i.status = Status::Rated;
+      db.update(i);
+    }
+  });
+}
+
+class AutoFeedback : public FeedbackProvider {
+ public:
+  explicit AutoFeedback(std::string definition) : definition_(std::move(definition)) {}
+  bool rate(RunDb& db, int g) override {
+    db.db().transaction([&] {
+      for (Individual& i : trained(db, g)) {
+        i.fitness = i.raw_fitness;
+        i.feedback = auto_feedback_text(*i.raw_fitness, definition_, stats_of(i));
+        i.status = Status::Rated;
+        db.update(i);
+      }
+    });
+    return true;
+  }
+
+ private:
+  std::string definition_;
+};
+
+class SimulatedFeedback : public FeedbackProvider {
+ public:
+  SimulatedFeedback(const RunConfig& c, std::vector<std::string> aspects)
+      : seed_(c.run.seed), noise_(c.feedback.noise), comparisons_(c.feedback.comparisons),
+        aspects_(std::move(aspects)) {}
+
+  bool rate(RunDb& db, int g) override {
+    std::vector<Individual> children = trained(db, g);
+    std::vector<Individual> pool = children;
+    for (Individual& i : db.all()) {
+      if (i.generation < g && i.status == Status::Rated && i.raw_fitness) pool.push_back(std::move(i));
+    }
+    std::vector<int64_t> ids;
+    for (const Individual& c : children) ids.push_back(c.id);
+    if (!feedback_round(db, g)) open_round(db, g, ids);
+    if (feedback_round(db, g)->status == "open") {
+      db.db().transaction([&] {
+        for (const Individual& c : children) judge(db, c, pool, g);
+        close_round_with_elo(db, g);
+      });
+    }
+    apply_ratings(db, g);
+    return true;
+  }
+
+ private:
+  // Comparisons of one new individual against drawn opponents.
+  void judge(RunDb& db, const Individual& c, const std::vector<Individual>& pool, int g) {
+    std::vector<const Individual*> others;
+    for (const Individual& o : pool) {
+      if (o.id != c.id) others.push_back(&o);
+    }
+    if (others.empty()) return;
+    for (int k = 0; k < comparisons_; ++k) {
+      Rng rng = stream(seed_, g, c.slot, k, Purpose::Feedback);
+      const Individual& o = *others[rng.below(others.size())];
+      double p = 1.0 / (1.0 + std::exp(-(*c.raw_fitness - *o.raw_fitness) / noise_));
+      Comparison cmp;
+      cmp.round = g;
+      cmp.left = c.id;
+      cmp.right = o.id;
+      cmp.outcome = rng.uniform() < p ? Outcome::LeftWins : Outcome::RightWins;
+      tick(rng, p, cmp.left_satisfactory, cmp.left_needs_work);
+      tick(rng, 1 - p, cmp.right_satisfactory, cmp.right_needs_work);
+      cmp.evaluator = "simulated";
+      cmp.submission = fmt::format("simulated:{}:{}:{}", g, c.id, k);
+      submit_comparison(db, cmp);
+    }
+  }
+
+  void tick(Rng& rng, double p, std::vector<std::string>& good, std::vector<std::string>& bad) {
+    for (const std::string& a : aspects_) (rng.uniform() < p ? good : bad).push_back(a);
+  }
+
+  uint64_t seed_;
+  double noise_;
+  int comparisons_;
+  std::vector<std::string> aspects_;
+};
+
+class HumanFeedback : public FeedbackProvider {
+ public:
+  HumanFeedback(std::string run_dir, bool videos) : run_dir_(std::move(run_dir)), videos_(videos) {}
+
+  bool rate(RunDb& db, int g) override {
+    std::optional<FeedbackRound> round = feedback_round(db, g);
+    if (!round) {
+      std::vector<int64_t> ids;
+      for (const Individual& i : trained(db, g)) {
+        if (videos_) render(i);
+        ids.push_back(i.id);
+      }
+      open_round(db, g, ids);
+      round = feedback_round(db, g);
+    }
+    if (round->status != "closed") {
+      waiting_ = fmt::format("feedback round {} ({} individuals): waiting for the judges to close it", g,
+                             round->individuals.size());
+      return false;
+    }
+    waiting_.clear();
+    apply_ratings(db, g);
+    return true;
+  }
+  std::string waiting_for() const override { return waiting_; }
+
+ private:
+  void render(const Individual& i) {
+    auto r = nlohmann::json::parse(i.result, nullptr, false);
+    if (r.is_discarded()) return;
+    int k = 0;
+    for (const auto& t : r.value("trajectories", nlohmann::json::array())) {
+      std::filesystem::path traj = std::filesystem::path(i.train_dir) / t.get<std::string>();
+      std::filesystem::path out = std::filesystem::path(run_dir_) / "individuals" / std::to_string(i.id) /
+                                  fmt::format("video_{}.webm", k++);
+      if (std::filesystem::exists(out)) continue;
+      try {
+        envs::render::render_video(envs::load_trajectory(traj.string()), out.string(), {});
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "evolve: cannot render {} for individual {}: {}\n", traj.string(), i.id, e.what());
+      }
+    }
+  }
+
+  std::string run_dir_;
+  bool videos_;
+  std::string waiting_;
+};
+
+}  // namespace
+
+std::unique_ptr<FeedbackProvider> make_feedback(const RunConfig& c, const std::string& run_dir) {
+  const envs::EnvEntry* env = envs::find_env(c.run.env);
+  if (!env) throw std::invalid_argument(fmt::format("unknown environment `{}`", c.run.env));
+  switch (c.feedback.mode) {
+    case FeedbackMode::Auto: return std::make_unique<AutoFeedback>(env->task.fitness);
+    case FeedbackMode::Simulated: return std::make_unique<SimulatedFeedback>(c, env->task.aspects);
+    case FeedbackMode::Human: return std::make_unique<HumanFeedback>(run_dir, c.feedback.render_videos);
+  }
+  return nullptr;
+}
+
+}  // namespace rv::evo

@@ -1,0 +1,158 @@
+#include "evolution/operators/offline_operator.h"
+
+#include <fmt/format.h>
+
+#include "compiler/diagnostics/render.h"
+#include "compiler/frontend.h"
+#include "compiler/generate/random_program.h"
+#include "compiler/syntax/printer.h"
+#include "envs/registry.h"
+#include "envs/schemas.h"
+#include "evolution/algorithm/sampling.h"
+#include "evolution/operators/gp_crossover.h"
+#include "evolution/operators/gp_mutation.h"
+
+namespace rv::evo {
+
+namespace {
+
+constexpr int kDraws = 40;  // edits tried before the operator gives up
+
+// Parses a parent (always a program that checked when it was stored).
+std::optional<syntax::Program> parse(const std::string& text) {
+  FrontendOptions o;
+  o.check = false;
+  FrontendResult r = check_text("parent.rv", text, envs::builtin_schemas(), o);
+  if (!r.ok() || !r.syntax) return std::nullopt;
+  return std::move(r.syntax);
+}
+
+// The canonical text when it checks without errors.
+std::optional<std::string> checked_text(const syntax::Program& p, std::string* diagnostics) {
+  std::string text = syntax::print_program(p);
+  FrontendOptions o;
+  o.lint = false;
+  FrontendResult r = check_text("child.rv", text, envs::builtin_schemas(), o);
+  if (r.ok()) return text;
+  if (diagnostics) {
+    *diagnostics = render_json(r.diags.sorted(), r.source ? &*r.source : nullptr, "child.rv");
+  }
+  return std::nullopt;
+}
+
+Proposal failed(const std::string& op, const std::string& why) {
+  Proposal p;
+  p.op = op;
+  p.diagnostics = why;
+  return p;
+}
+
+Proposal accepted(std::string op, std::string text, std::string note) {
+  Proposal p;
+  p.ok = true;
+  p.op = std::move(op);
+  p.program = std::move(text);
+  p.note = std::move(note);
+  return p;
+}
+
+}  // namespace
+
+OfflineOperator::OfflineOperator(std::string env, OfflineSection options)
+    : env_(std::move(env)), schema_(envs::builtin_schemas().find(env_)), options_(options) {
+  if (!schema_ || !envs::find_env(env_)) {
+    throw std::invalid_argument(fmt::format("the offline operator has no environment `{}`", env_));
+  }
+}
+
+Proposal OfflineOperator::propose(const OperatorRequest& r) {
+  switch (r.kind) {
+    case OperationKind::Init: return initialise(r);
+    case OperationKind::Mutation: return mutate(r);
+    case OperationKind::Crossover: return crossover(r);
+  }
+  return failed("?", "unknown operation");
+}
+
+Proposal OfflineOperator::initialise(const OperatorRequest& r) {
+  Rng rng(r.seed);
+  std::string expert(envs::find_env(env_)->expert_program);
+  auto base = parse(expert);
+  if (!base) return failed("init:expert", "the expert reward does not parse");
+  if (r.slot == 0 && r.attempt == 0) {
+    auto text = checked_text(*base, nullptr);
+    if (text) return accepted("init:expert", *text, "the environment's expert reward");
+  }
+  if (rng.uniform() < options_.random_init_fraction) {
+    GeneratorOptions g;
+    g.max_depth = 2;
+    g.max_inputs = 3;
+    g.max_lets = 2;
+    g.max_components = 3;
+    g.if_statement_probability = 0.1;
+    for (int k = 0; k < kDraws; ++k) {
+      syntax::Program p = random_program(*schema_, rng.next(), g);
+      p.name = fmt::format("random_{}_{}", r.generation, r.slot);
+      if (auto text = checked_text(p, nullptr)) return accepted("init:random", *text, "a random program from the generator");
+    }
+  }
+  for (int k = 0; k < kDraws; ++k) {
+    syntax::Program p = syntax::Program(std::move(*parse(expert)));
+    int edits = 1 + static_cast<int>(rng.below(3));
+    std::vector<std::string> notes;
+    for (int e = 0; e < edits; ++e) {
+      if (auto m = mutate_program(p, *schema_, rng, options_.constant_sigma)) notes.push_back(m->note);
+    }
+    auto text = checked_text(p, nullptr);
+    if (!notes.empty() && text && *text != *checked_text(*base, nullptr)) {
+      return accepted("init:expert-mutated", *text, fmt::format("the expert reward, {}", fmt::join(notes, "; ")));
+    }
+  }
+  return failed("init:expert-mutated", fmt::format("no mutation of the expert reward checked in {} draws", kDraws));
+}
+
+Proposal OfflineOperator::mutate(const OperatorRequest& r) {
+  if (r.parents.empty()) return failed("mutation", "mutation needs a parent");
+  auto parent = parse(r.parents[0].program);
+  if (!parent) return failed("mutation", "the parent program does not parse");
+  std::string parent_text = syntax::print_program(*parent);
+  Rng rng(r.seed);
+  std::string last = "no mutation applied";
+  for (int k = 0; k < kDraws; ++k) {
+    syntax::Program p = std::move(*parse(parent_text));
+    auto m = mutate_program(p, *schema_, rng, options_.constant_sigma);
+    if (!m) continue;
+    auto text = checked_text(p, &last);
+    if (text && *text != parent_text) return accepted("mutation:" + m->kind, *text, m->note);
+  }
+  return failed("mutation", fmt::format("no mutation checked in {} draws; last: {}", kDraws, last));
+}
+
+Proposal OfflineOperator::crossover(const OperatorRequest& r) {
+  if (r.parents.size() < 2) return failed("crossover", "crossover needs two parents");
+  auto a = parse(r.parents[0].program);
+  auto b = parse(r.parents[1].program);
+  if (!a || !b) return failed("crossover", "a parent program does not parse");
+  std::string a_text = syntax::print_program(*a), b_text = syntax::print_program(*b);
+  Rng rng(r.seed);
+  std::string last = "no component could be exchanged";
+  for (int k = 0; k < kDraws; ++k) {
+    syntax::Program child = std::move(*parse(a_text));
+    auto done = crossover_programs(child, *b, rng);
+    if (!done) continue;
+    auto text = checked_text(child, &last);
+    if (text && *text != a_text && *text != b_text) return accepted("crossover", *text, done->note);
+  }
+  // Parents too alike (or incompatible) to exchange anything: mutate the first.
+  OperatorRequest m = r;
+  m.kind = OperationKind::Mutation;
+  m.parents.resize(1);
+  Proposal p = mutate(m);
+  if (p.ok) {
+    p.op = "crossover-fallback:" + p.op.substr(p.op.find(':') + 1);
+    p.note = "crossover found nothing to exchange, mutated the first parent instead: " + p.note;
+  }
+  return p;
+}
+
+}  // namespace rv::evo

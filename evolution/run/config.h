@@ -1,0 +1,113 @@
+// The configuration of an evolution run, read from a TOML file.
+//
+// One struct per TOML table, one field per key, each with its default (the
+// paper's settings where the paper has one). `load_config` rejects unknown
+// keys, wrong types and out-of-range values with the file position and the
+// list of valid keys, because a typo in a run config otherwise costs a day
+// of training before anyone notices. `--set key=value` overrides are applied
+// to the TOML document before it is read, so they get the same checks. The
+// resolved configuration is written into the run directory, and
+// `--resume` reads it back from there.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rv::evo {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Strategy { Revolve, Eureka, MutationOnly, CrossoverOnly };
+enum class OperatorKind { Offline, Llm };
+enum class FeedbackMode { Auto, Simulated, Human };
+
+const char* strategy_name(Strategy s);
+const char* operator_name(OperatorKind k);
+const char* feedback_name(FeedbackMode m);
+
+struct RunSection {
+  std::string name = "run";             // run name; the run directory is <directory>/<name>
+  std::string directory = "runs";       // where run directories are created
+  std::string env = "loop";             // environment (envs/registry.h)
+  Strategy strategy = Strategy::Revolve;
+  uint64_t seed = 0;                    // seeds every random choice of the loop
+  int generations = 7;                  // N, counting the initialisation as generation 0
+  int individuals = 16;                 // K, trainings per generation
+  int islands = 13;                     // I
+  double mutation_probability = 0.5;    // p_m (revolve; the ablations force 1 or 0)
+  int island_capacity = 8;              // members an island keeps; the weakest leaves beyond it
+  int migration_interval = 2;           // M: migrate after every M-th generation (0: never)
+  int migrants = 1;                     // individuals each island sends per migration
+  double island_temperature = 0.5;      // softmax temperature over normalised island averages
+  double parent_temperature = 0.5;      // softmax temperature over normalised member fitness
+  double fitness_threshold = std::numeric_limits<double>::infinity();  // stop once reached
+  int proposal_attempts = 3;            // operator calls per slot before the slot is given up
+};
+
+struct OfflineSection {
+  double random_init_fraction = 0.25;   // share of initial programs from the random generator
+  double constant_sigma = 0.5;          // log-normal spread of constant perturbations
+};
+
+struct LlmSection {
+  std::string base_url = "https://api.openai.com/v1";  // OpenAI-compatible endpoint
+  std::string model = "gpt-4";
+  double temperature = 1.0;
+  int max_tokens = 2048;                // per reply
+  std::string api_key_env = "OPENAI_API_KEY";  // environment variable holding the key ("" none)
+  double timeout_seconds = 120;         // whole request
+  double connect_timeout_seconds = 10;
+  int retries = 4;                      // extra attempts on 429, 5xx and network errors
+  double backoff_seconds = 1.0;         // first retry delay; doubles, with jitter
+  double backoff_max_seconds = 30;
+  int max_calls = 1000;                 // per run, repairs included
+  int64_t max_total_tokens = 5000000;   // prompt + completion tokens per run
+  int repair_rounds = 2;                // R: repair requests after a program that fails to check
+};
+
+struct TrainingSection {
+  std::string executor = "local";       // local (issue 8 adds slurm)
+  std::vector<std::string> command = {"{revolvec}", "train", "{program}", "--env", "{env}",
+                                      "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}",
+                                      "--threads", "{threads}"};
+  int64_t steps = 100000;               // environment steps per training
+  int slots = 1;                        // trainings at once (local executor)
+  int threads = 1;                      // threads per training
+  double timeout_seconds = 86400;       // a training running longer is killed and failed
+  int retries = 0;                      // re-runs of a failed training before the individual fails
+};
+
+struct FeedbackSection {
+  FeedbackMode mode = FeedbackMode::Auto;
+  double noise = 0.1;                   // simulated: Bradley-Terry scale on the automatic fitness
+  int comparisons = 4;                  // simulated: comparisons per new individual
+  double poll_seconds = 2;              // human: how often the loop looks for a closed round
+  bool render_videos = true;            // human: render each trajectory to a .webm for the page
+};
+
+struct RunConfig {
+  RunSection run;
+  OfflineSection offline;
+  OperatorKind op = OperatorKind::Offline;  // [operator] kind
+  LlmSection llm;
+  TrainingSection training;
+  FeedbackSection feedback;
+};
+
+// Reads `path` and applies `overrides` ("section.key=value"; the value is
+// TOML, or a bare string). Throws ConfigError with every problem found.
+RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+RunConfig parse_config(const std::string& text, const std::string& name,
+                       const std::vector<std::string>& overrides = {});
+
+// The configuration as TOML text that parse_config reads back unchanged.
+std::string config_to_toml(const RunConfig& config);
+
+}  // namespace rv::evo

@@ -1,0 +1,373 @@
+#include "evolution/run/evolution_loop.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "evolution/algorithm/population.h"
+#include "evolution/algorithm/sampling.h"
+#include "evolution/execute/training_result.h"
+
+namespace rv::evo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The last lines of a training log, to keep a failure's own words.
+std::string log_tail(const std::string& path, std::size_t lines = 6) {
+  std::ifstream in(path);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  if (all.empty()) return "";
+  std::size_t from = all.size() > lines ? all.size() - lines : 0;
+  std::string out;
+  for (std::size_t i = from; i < all.size(); ++i) out += "\n    " + all[i].substr(0, 300);
+  return out;
+}
+
+bool is_eureka(const RunConfig& c) { return c.run.strategy == Strategy::Eureka; }
+
+}  // namespace
+
+uint64_t training_seed(uint64_t run_seed, int generation, int slot) {
+  return stream(run_seed, generation, slot, 0, Purpose::TrainSeed).next() >> 33;
+}
+
+EvolutionLoop::EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Operator& op,
+                             Executor& executor, FeedbackProvider& feedback, LoopHooks hooks)
+    : c_(config), dir_(dir), db_(db), op_(op), exec_(executor), feedback_(feedback),
+      hooks_(std::move(hooks)) {}
+
+LoopEnd EvolutionLoop::run() {
+  recover();
+  for (int g = 0; g < c_.run.generations; ++g) {
+    current_ = g;
+    if (db_.phase(g) == Phase::Done) {
+      if (threshold_reached()) return LoopEnd::ThresholdReached;
+      continue;
+    }
+    phase_ = "proposing";
+    db_.set_phase(g, Phase::Proposing);
+    report();
+    if (!propose(g)) return stopping() ? LoopEnd::Stopped : LoopEnd::BudgetExhausted;
+    phase_ = "training";
+    db_.set_phase(g, Phase::Training);
+    if (!train(g)) return LoopEnd::Stopped;
+    phase_ = "rating";
+    db_.set_phase(g, Phase::Rating);
+    if (!rate(g)) return LoopEnd::Stopped;
+    phase_ = "selecting";
+    select(g);
+    write_best();
+    phase_ = "done";
+    report();
+    if (threshold_reached()) return LoopEnd::ThresholdReached;
+  }
+  return LoopEnd::Finished;
+}
+
+void EvolutionLoop::recover() {
+  for (Individual& ind : db_.all()) {
+    if (ind.status != Status::Training) continue;
+    TrainingJob job;
+    job.individual = ind.id;
+    job.out_dir = ind.train_dir;
+    if (exec_.reattach(job, ind.executor_handle)) continue;
+    ind.status = Status::Proposed;
+    db_.update(ind);
+    db_.log(ind.generation, ind.id, "resume",
+            fmt::format("training attempt {} was in flight when the loop stopped: trained again",
+                        ind.training_attempts));
+  }
+}
+
+Population population_before(RunDb& db, const RunConfig& c, int g) {
+  Population pop(is_eureka(c) ? 1 : c.run.islands);
+  for (const Member& m : db.members_before(g)) {
+    std::optional<Individual> ind = db.find(m.individual);
+    if (ind && ind->fitness) pop.add(m.island, {m.individual, *ind->fitness, m.joined});
+  }
+  return pop;
+}
+
+ParentInfo EvolutionLoop::parent_info(int64_t id) const {
+  Individual p = *db_.find(id);
+  std::string stats;
+  auto j = nlohmann::json::parse(p.result, nullptr, false);
+  if (!j.is_discarded() && j.contains("component_stats")) stats = j["component_stats"].dump();
+  return {p.id, p.program, p.fitness.value_or(0), p.feedback, stats};
+}
+
+OperatorRequest EvolutionLoop::request_for(int g, int slot, int attempt, int& island) {
+  OperatorRequest r;
+  r.generation = g;
+  r.slot = slot;
+  r.attempt = attempt;
+  r.seed = stream(c_.run.seed, g, slot, attempt, Purpose::Operator).next();
+  Population pop = population_before(db_, c_, g);
+  if (g == 0 || pop.everyone().empty()) {  // an empty population starts over
+    r.kind = OperationKind::Init;
+    Rng rng = stream(c_.run.seed, g, slot, attempt, Purpose::Init);
+    island = is_eureka(c_) ? 0 : static_cast<int>(rng.below(static_cast<uint64_t>(c_.run.islands)));
+    return r;
+  }
+  if (is_eureka(c_)) {
+    r.kind = OperationKind::Mutation;
+    r.parents.push_back(parent_info(pop.best()->id));
+    island = 0;
+    return r;
+  }
+  double pm = c_.run.strategy == Strategy::MutationOnly    ? 1.0
+              : c_.run.strategy == Strategy::CrossoverOnly ? 0.0
+                                                           : c_.run.mutation_probability;
+  Rng rng = stream(c_.run.seed, g, slot, attempt, Purpose::Plan);
+  ReproductionPlan plan = plan_reproduction(pop, pm, c_.run.island_temperature, c_.run.parent_temperature, rng);
+  r.kind = plan.mutation ? OperationKind::Mutation : OperationKind::Crossover;
+  for (int64_t id : plan.parents) r.parents.push_back(parent_info(id));
+  island = plan.island;
+  return r;
+}
+
+bool EvolutionLoop::propose(int g) {
+  std::vector<Individual> existing = db_.generation(g);
+  for (int slot = 0; slot < c_.run.individuals; ++slot) {
+    int attempts = 0;
+    bool filled = false;
+    for (const Individual& i : existing) {
+      if (i.slot != slot) continue;
+      ++attempts;
+      filled = filled || i.status != Status::Invalid;
+    }
+    for (int a = attempts; !filled && a < c_.run.proposal_attempts; ++a) {
+      if (stopping()) return false;
+      int island = 0;
+      OperatorRequest r = request_for(g, slot, a, island);
+      Proposal p = op_.propose(r);
+      if (!p.ok && p.budget_exhausted) {
+        db_.log(g, 0, "budget", p.diagnostics);
+        return false;
+      }
+      Individual ind;
+      ind.generation = g;
+      ind.slot = slot;
+      ind.attempt = a;
+      ind.island = island;
+      ind.op = p.op;
+      for (const ParentInfo& pi : r.parents) ind.parents.push_back(pi.id);
+      ind.status = p.ok ? Status::Proposed : Status::Invalid;
+      ind.program = p.program;
+      ind.diagnostics = p.diagnostics;
+      ind.operator_note = p.note;
+      ind.llm_calls = p.llm_calls;
+      ind.llm_tokens = p.llm_tokens;
+      ind.compiled_first_try = p.compiled_first_try;
+      ind.repair_rounds = p.repair_rounds;
+      db_.db().transaction([&] {
+        ind.id = db_.insert(ind);
+        db_.log(g, ind.id, p.ok ? "proposed" : "invalid",
+                fmt::format("slot {} attempt {}: {} {}", slot, a, p.op, p.ok ? p.note : p.diagnostics));
+      });
+      if (p.ok) write_file_atomic(dir_.program_path(ind.id), ind.program);
+      filled = p.ok;
+      report();
+    }
+  }
+  return true;
+}
+
+TrainingJob EvolutionLoop::job_for(Individual& ind) {
+  int attempt = ind.training_attempts + 1;
+  std::string out = dir_.training_dir(ind.id, attempt);
+  std::error_code ec;
+  fs::remove_all(out, ec);
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", out, ec.message()));
+  write_file_atomic(dir_.program_path(ind.id), ind.program);
+  CommandValues v{hooks_.revolvec_path, dir_.program_path(ind.id), c_.run.env, out,
+                  c_.training.steps, ind.id, training_seed(c_.run.seed, ind.generation, ind.slot),
+                  c_.training.threads};
+  TrainingJob job{ind.id, render_command(c_.training.command, v), out,
+                  (fs::path(out) / "train.log").string(), c_.training.timeout_seconds};
+  ind.status = Status::Training;
+  ind.training_attempts = attempt;
+  ind.train_dir = out;
+  db_.update(ind);
+  db_.log(ind.generation, ind.id, "training", fmt::format("attempt {}: {}", attempt, fmt::join(job.argv, " ")));
+  return job;
+}
+
+bool EvolutionLoop::train(int g) {
+  std::vector<TrainingJob> jobs;
+  std::vector<Individual> inds;
+  for (Individual& ind : db_.generation(g)) {
+    if (ind.status != Status::Proposed) continue;
+    jobs.push_back(job_for(ind));
+    inds.push_back(ind);
+  }
+  std::vector<std::string> handles = exec_.submit(jobs);
+  for (std::size_t k = 0; k < inds.size() && k < handles.size(); ++k) {
+    if (handles[k].empty()) continue;
+    inds[k].executor_handle = handles[k];
+    db_.update(inds[k]);
+  }
+  while (exec_.active() > 0) {
+    if (stopping()) {
+      exec_.cancel_all();
+      return false;
+    }
+    for (const JobEnd& end : exec_.poll(std::chrono::milliseconds(250))) finish_training(end);
+    report();
+  }
+  return true;
+}
+
+void EvolutionLoop::finish_training(const JobEnd& end) {
+  Individual ind = *db_.find(end.individual);
+  uint64_t seed = training_seed(c_.run.seed, ind.generation, ind.slot);
+  std::string error;
+  if (end.kind == EndKind::Exited && end.exit_code == 0) {
+    ResultCheck check = read_training_result(ind.train_dir, c_.run.env, c_.training.steps, seed);
+    if (check.result) {
+      ind.status = Status::Trained;
+      ind.result = check.result->text;
+      ind.raw_fitness = check.result->fitness;
+      ind.error.clear();
+      db_.db().transaction([&] {
+        db_.update(ind);
+        db_.log(ind.generation, ind.id, "trained", fmt::format("fitness {:.4g} in {:.1f} s", *ind.raw_fitness, end.wall_seconds));
+      });
+      return;
+    }
+    error = "the training exited 0 but " + check.error;
+  } else {
+    error = fmt::format("the training {}", end.message);
+    ResultCheck check = read_training_result(ind.train_dir, c_.run.env, c_.training.steps, seed);
+    if (!check.result && check.error.rfind("result.json says", 0) == 0) error += "; " + check.error;
+  }
+  error += log_tail((fs::path(ind.train_dir) / "train.log").string());
+  ++ind.training_failures;
+  ind.error = error;
+  if (ind.training_failures <= c_.training.retries) {
+    db_.log(ind.generation, ind.id, "retry", error);
+    TrainingJob job = job_for(ind);
+    std::vector<std::string> h = exec_.submit(std::span<const TrainingJob>(&job, 1));
+    if (!h.empty() && !h[0].empty()) {
+      ind.executor_handle = h[0];
+      db_.update(ind);
+    }
+    return;
+  }
+  ind.status = Status::Failed;
+  db_.db().transaction([&] {
+    db_.update(ind);
+    db_.log(ind.generation, ind.id, "failed", error);
+  });
+}
+
+bool EvolutionLoop::rate(int g) {
+  while (!feedback_.rate(db_, g)) {
+    report();
+    auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(c_.feedback.poll_seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      if (stopping()) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  return true;
+}
+
+void EvolutionLoop::select(int g) {
+  db_.db().transaction([&] {
+    Population pop = population_before(db_, c_, g);
+    std::vector<Child> children;
+    std::vector<Individual> gen = db_.generation(g);
+    for (const Individual& i : gen) {
+      if (i.status == Status::Rated && i.fitness) children.push_back({i.id, i.island, *i.fitness});
+    }
+    SelectionOutcome out = is_eureka(c_) ? select_greedy(pop, children, g)
+                           : g == 0      ? admit_children(pop, children, g, c_.run.island_capacity)
+                                         : select_children(pop, children, g, c_.run.island_capacity);
+    if (!is_eureka(c_) && c_.run.migration_interval > 0 && g > 0 && g % c_.run.migration_interval == 0) {
+      for (Change& ch : migrate(pop, g, c_.run.migrants, c_.run.island_capacity)) out.changes.push_back(ch);
+    }
+    for (const Change& ch : out.changes) {
+      if (ch.kind == Change::Join) db_.add_member(ch.island, ch.id, g, ch.reason);
+      else db_.remove_member(ch.island, ch.id, g);
+      db_.log(g, ch.id, ch.kind == Change::Join ? "joined" : "left", fmt::format("island {} ({})", ch.island, ch.reason));
+    }
+    double best = -HUGE_VAL, sum = 0;
+    int failed = 0;
+    for (Individual& i : gen) {
+      i.selected = out.joined.contains(i.id) && out.joined[i.id];
+      db_.update(i);
+      failed += i.status == Status::Failed;
+      if (i.fitness && i.status == Status::Rated) best = std::max(best, *i.fitness), sum += *i.fitness;
+    }
+    int n = static_cast<int>(children.size());
+    db_.set_phase(g, Phase::Done);
+    db_.set_generation_summary(g, n ? best : 0.0, n ? sum / n : 0.0, n, failed);
+  });
+}
+
+bool EvolutionLoop::threshold_reached() const {
+  if (!std::isfinite(c_.run.fitness_threshold)) return false;
+  for (const Individual& i : db_.all()) {
+    if (i.status == Status::Rated && i.fitness && *i.fitness >= c_.run.fitness_threshold) return true;
+  }
+  return false;
+}
+
+void EvolutionLoop::write_best() {
+  std::optional<Individual> best;
+  for (Individual& i : db_.all()) {
+    if (i.status == Status::Rated && i.fitness && (!best || *i.fitness > *best->fitness)) best = std::move(i);
+  }
+  if (!best) return;
+  write_file_atomic(dir_.best_path(), fmt::format("# best of run {}: individual {} (generation {}), fitness {:.6g}\n{}",
+                                                  dir_.root(), best->id, best->generation, *best->fitness, best->program));
+}
+
+Progress EvolutionLoop::progress() const {
+  Progress p;
+  p.generation = current_;
+  p.generations = c_.run.generations;
+  p.phase = phase_;
+  for (const Individual& i : db_.generation(current_)) {
+    switch (i.status) {
+      case Status::Proposed: ++p.proposed; break;
+      case Status::Invalid: ++p.invalid; break;
+      case Status::Training: ++p.training; break;
+      case Status::Trained: case Status::Rated: ++p.trained; break;
+      case Status::Failed: ++p.failed; break;
+    }
+  }
+  p.queued = static_cast<int>(exec_.active() - exec_.running());
+  p.training -= std::min(p.training, p.queued);
+  std::map<int, Progress::Island> islands;
+  for (const Member& m : db_.current_members()) {
+    std::optional<Individual> ind = db_.find(m.individual);
+    if (!ind || !ind->fitness) continue;
+    Progress::Island& is = islands[m.island];
+    is.island = m.island;
+    is.best = is.members ? std::max(is.best, *ind->fitness) : *ind->fitness;
+    is.mean = (is.mean * is.members + *ind->fitness) / (is.members + 1);
+    ++is.members;
+    if (!p.best || *ind->fitness > *p.best) p.best = *ind->fitness, p.best_id = ind->id;
+  }
+  for (auto& [k, v] : islands) p.islands.push_back(v);
+  p.llm_calls = db_.llm_call_count();
+  p.llm_tokens = db_.llm_token_count();
+  p.waiting = feedback_.waiting_for();
+  return p;
+}
+
+void EvolutionLoop::report() {
+  if (hooks_.progress) hooks_.progress(progress());
+}
+
+}  // namespace rv::evo

@@ -1,0 +1,93 @@
+// Algorithm 1 of the paper as a resumable state machine over the run
+// database. Each generation goes through four phases, each of which can be
+// interrupted at any point and redone from what the database holds:
+//   proposing  the operator fills the generation's K slots (initialisation
+//              for generation 0, else mutation or crossover per the
+//              strategy); a slot whose program never checks is retried up to
+//              `proposal_attempts` times, each attempt recorded;
+//   training   every proposed individual is trained through the executor;
+//              results are read and validated, failures recorded (and
+//              retried up to `training.retries`);
+//   rating     the feedback provider turns results (or human judgements)
+//              into fitness and feedback;
+//   selecting  selection, eviction and migration in one transaction, which
+//              also marks the generation done.
+// Every random choice comes from a stream keyed by its place (sampling.h),
+// so a resumed run continues exactly as an uninterrupted one would.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "evolution/execute/executor.h"
+#include "evolution/feedback/feedback_provider.h"
+#include "evolution/operators/operator.h"
+#include "evolution/run/config.h"
+#include "evolution/run/run_dir.h"
+#include "evolution/store/run_db.h"
+
+namespace rv::evo {
+
+// A snapshot for the live view.
+struct Progress {
+  int generation = 0, generations = 0;
+  std::string phase;
+  int proposed = 0, invalid = 0, training = 0, queued = 0, trained = 0, failed = 0;
+  struct Island {
+    int island = 0, members = 0;
+    double best = 0, mean = 0;
+  };
+  std::vector<Island> islands;
+  std::optional<double> best;
+  int64_t best_id = 0;
+  int64_t llm_calls = 0, llm_tokens = 0;
+  std::string waiting;  // e.g. the open feedback round
+};
+
+struct LoopHooks {
+  std::string revolvec_path;  // what {revolvec} in the training command becomes
+  std::function<void(const Progress&)> progress;  // called on every change (and every few seconds)
+  const std::atomic<bool>* stop = nullptr;        // set by a signal handler: stop cleanly
+};
+
+enum class LoopEnd { Finished, ThresholdReached, Stopped, BudgetExhausted };
+
+class EvolutionLoop {
+ public:
+  EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Operator& op, Executor& executor,
+                FeedbackProvider& feedback, LoopHooks hooks);
+  LoopEnd run();
+  Progress progress() const;
+
+ private:
+  void recover();
+  bool propose(int g);   // false: the LLM budget ran out
+  bool train(int g);     // false: stopped
+  bool rate(int g);      // false: stopped
+  void select(int g);
+  bool threshold_reached() const;
+  void write_best();
+
+  OperatorRequest request_for(int g, int slot, int attempt, int& island);
+  ParentInfo parent_info(int64_t id) const;
+  TrainingJob job_for(Individual& ind);
+  void finish_training(const JobEnd& end);
+  bool stopping() const { return hooks_.stop && hooks_.stop->load(); }
+  void report();
+
+  const RunConfig& c_;
+  RunDir& dir_;
+  RunDb& db_;
+  Operator& op_;
+  Executor& exec_;
+  FeedbackProvider& feedback_;
+  LoopHooks hooks_;
+  int current_ = 0;
+  std::string phase_ = "starting";
+};
+
+// The training seed of an individual (the same on every retry and resume).
+uint64_t training_seed(uint64_t run_seed, int generation, int slot);
+
+}  // namespace rv::evo

@@ -1,0 +1,198 @@
+// A stand-in for `revolvec train` (issue 5) with the same command line and
+// result file, for the evolution tests and the comparison script until real
+// training exists:
+//   rv_fake_trainer PROGRAM.rv --env NAME --steps N --seed S --out DIR [--threads T]
+//
+// It does not learn a policy. It rolls out fixed episodes of the
+// environment's baseline policies, evaluates the program on every state with
+// the JIT (component statistics and non-finite counts as a trainer would
+// record them), and scores it by how well its reward ranks those states like
+// the task's own per-step quality: fitness = (1 + Pearson correlation) / 2.
+// The score is a pure function of the program, so runs are deterministic.
+//
+// A comment `# fake-trainer: MODE` in the program makes it misbehave:
+// crash (abort), hang (sleep until killed), garbage (write a broken
+// result.json), nan (a null fitness), noresult (exit 0 without a file),
+// fail (status "failed", exit 3), flaky (fail on attempt directories
+// train-1, succeed after). REVOLVEC_FAKE_SLEEP_MS=N sleeps N ms first.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "compiler/frontend.h"
+#include "compiler/diagnostics/render.h"
+#include "envs/core/baseline_policy.h"
+#include "envs/core/fitness.h"
+#include "envs/core/trajectory.h"
+#include "envs/registry.h"
+#include "envs/schemas.h"
+#include "runtime/jit/compiled_reward.h"
+#include "runtime/reward_evaluator.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Args {
+  std::string program, env, out;
+  int64_t steps = 0;
+  uint64_t seed = 0;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    std::string s = argv[i];
+    auto next = [&] {
+      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + s);
+      return std::string(argv[++i]);
+    };
+    if (s == "--env") a.env = next();
+    else if (s == "--steps") a.steps = std::stoll(next());
+    else if (s == "--seed") a.seed = std::stoull(next());
+    else if (s == "--out") a.out = next();
+    else if (s == "--threads") next();
+    else if (a.program.empty()) a.program = s;
+    else throw std::invalid_argument("unexpected argument " + s);
+  }
+  if (a.program.empty() || a.env.empty() || a.out.empty()) throw std::invalid_argument("need PROGRAM --env --out");
+  return a;
+}
+
+// The task's per-step quality the reward should rank states by.
+double step_quality(const rv::envs::Env& env) {
+  auto v = env.variables();
+  std::string_view n = env.name();
+  const rv::Schema& schema = *rv::envs::builtin_schemas().find(n);
+  auto at = [&](const char* name) { return v[schema.find(name)->slot]; };
+  if (n == "loop" || n == "driving") return rv::envs::driving_step_fitness(at("collision") != 0, at("speed"), at("min_pos"));
+  if (n == "pendulum") {
+    return std::exp(-std::pow(at("pole_angle") / 0.05, 2)) * std::exp(-std::pow(at("cart_position"), 2));
+  }
+  return env.expert_reward();
+}
+
+double pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  double n = static_cast<double>(x.size()), mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  if (sxx <= 0 || syy <= 0 || !std::isfinite(sxy / std::sqrt(sxx * syy))) return 0;
+  return sxy / std::sqrt(sxx * syy);
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream o(p, std::ios::binary);
+  o << text;
+  if (!o) throw std::runtime_error("cannot write " + p.string());
+}
+
+int fail(const Args& a, const std::string& error, int code) {
+  write(fs::path(a.out) / "result.json", json{{"status", "failed"}, {"error", error}}.dump());
+  std::cerr << "fake trainer: " << error << "\n";
+  return code;
+}
+
+std::string directive(const std::string& text) {
+  std::size_t at = text.find("# fake-trainer:");
+  if (at == std::string::npos) return "";
+  std::istringstream rest(text.substr(at + 15));
+  std::string mode;
+  rest >> mode;
+  return mode;
+}
+
+int run(const Args& a) {
+  std::ifstream in(a.program);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (const char* ms = std::getenv("REVOLVEC_FAKE_SLEEP_MS")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
+  }
+  std::string mode = directive(text);
+  if (mode == "crash") std::abort();
+  if (mode == "hang") std::this_thread::sleep_for(std::chrono::hours(24));
+  if (mode == "noresult") return 0;
+  if (mode == "garbage") return write(fs::path(a.out) / "result.json", "{\"status\": \"ok\", \"fitn"), 0;
+  if (mode == "fail") return fail(a, "the fake trainer was told to fail", 3);
+  if (mode == "flaky" && fs::path(a.out).filename() == "train-1") return fail(a, "flaky: first attempt fails", 4);
+
+  rv::FrontendResult r = rv::check_text(a.program, text, rv::envs::builtin_schemas());
+  if (!r.ok()) return fail(a, rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, a.program), 1);
+  if (r.checked->env != a.env) return fail(a, "the program is for " + r.checked->env, 1);
+  rv::CompiledReward reward = rv::compile_reward(*r.checked, {rv::OptLevel::O0, false});
+  rv::RewardEvaluator eval(reward, {}, 1);
+
+  std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(a.env);
+  std::vector<double> rewards, quality;
+  json fitness = json::array(), returns = json::array(), lengths = json::array();
+  const char* policies[] = {"scripted", "random", "scripted", "zero"};
+  for (int e = 0; e < 4; ++e) {
+    std::string kind = policies[e];
+    if (kind == "scripted" && (a.env == "humanoid" || a.env == "door")) kind = "random";
+    auto policy = rv::envs::make_baseline_policy(kind, *env, 11 + static_cast<uint64_t>(e));
+    env->reset(100 + static_cast<uint64_t>(e));
+    rv::envs::Trajectory t = rv::envs::Trajectory::begin(*env, 100 + static_cast<uint64_t>(e), 0);
+    double ret = 0;
+    std::vector<double> er, eq;
+    for (int s = 0; s < 300 && !env->episode_over(); ++s) {
+      std::vector<double> act = policy(env->observation());
+      rv::envs::StepResult sr = env->step(act);
+      if (e == 0) t.record(*env, act, sr);
+      double rw = eval.step(env->variables());
+      ret += rw;
+      er.push_back(rw);
+      eq.push_back(step_quality(*env));
+    }
+    eval.end_episode();
+    if (e == 0) rv::envs::save_trajectory(t, (fs::path(a.out) / "eval_0.traj").string());
+    rewards.insert(rewards.end(), er.begin(), er.end());
+    quality.insert(quality.end(), eq.begin(), eq.end());
+    fitness.push_back(0.5 * (1 + pearson(er, eq)));
+    returns.push_back(ret);
+    lengths.push_back(er.size());
+  }
+  eval.stats().checkpoint();
+  double fit = 0.5 * (1 + pearson(rewards, quality));
+  write(fs::path(a.out) / "policy.pt", "fake policy\n");
+  write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
+  json result{{"status", "ok"}, {"env", a.env}, {"steps", a.steps}, {"seed", a.seed},
+              {"fitness", mode == "nan" ? json() : json(fit)},
+              {"evaluation", {{"episodes", 4}, {"fitness", fitness}, {"returns", returns}, {"lengths", lengths}}},
+              {"component_stats", json::parse(eval.stats().to_json())},
+              {"nonfinite", {{"replacements", eval.nonfinite_replacements()}}},
+              {"steps_per_second", 1000.0}, {"wall_seconds", 0.1},
+              {"trajectories", {"eval_0.traj"}}, {"policy", "policy.pt"}, {"curve", "curve.csv"}};
+  write(fs::path(a.out) / "result.json", result.dump(2));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    a = parse_args(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "fake trainer: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return run(a);
+  } catch (const std::exception& e) {
+    return fail(a, e.what(), 1);
+  }
+}

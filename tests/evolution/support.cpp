@@ -1,0 +1,64 @@
+#include "support.h"
+
+#include <filesystem>
+
+#include "evolution/execute/executor.h"
+#include "evolution/feedback/feedback_provider.h"
+#include "evolution/operators/make_operator.h"
+#include "evolution/run/run_dir.h"
+#include "evolution/store/run_db.h"
+
+namespace rv::evo::test {
+
+namespace fs = std::filesystem;
+
+const char* revolvec_binary() { return REVOLVEC_BINARY; }
+const char* fake_trainer_binary() { return FAKE_TRAINER; }
+
+std::string temp_dir(const std::string& name) {
+  fs::path p = fs::path(TEST_TMP_DIR) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::vector<std::string> fake_trainer_command() {
+  return {FAKE_TRAINER, "{program}", "--env", "{env}", "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}"};
+}
+
+RunConfig fake_run_config(const std::string& env, int generations, int individuals) {
+  RunConfig c;
+  c.run.env = env;
+  c.run.seed = 7;
+  c.run.generations = generations;
+  c.run.individuals = individuals;
+  c.run.islands = 3;
+  c.run.island_capacity = 4;
+  c.run.migration_interval = 1;
+  c.training.command = fake_trainer_command();
+  c.training.steps = 1000;
+  c.training.slots = 2;
+  c.training.timeout_seconds = 30;
+  c.feedback.poll_seconds = 0.05;
+  return c;
+}
+
+LoopEnd evolve(const RunConfig& c, const std::string& dir_path, const std::atomic<bool>* stop) {
+  RunDir dir(dir_path);
+  fs::create_directories(dir.root());
+  dir.lock();
+  RunDb db = fs::exists(dir.db_path()) ? RunDb::open(dir.db_path()) : RunDb::create(dir.db_path(), config_to_toml(c));
+  auto op = make_operator(c, db);
+  auto exec = make_executor(c.training);
+  auto feedback = make_feedback(c, dir.root());
+  LoopHooks hooks{REVOLVEC_BINARY, nullptr, stop};
+  EvolutionLoop loop(c, dir, db, *op, *exec, *feedback, hooks);
+  return loop.run();
+}
+
+std::string dump(const std::string& dir) {
+  RunDir d(dir);
+  return RunDb::open(d.db_path()).canonical_dump();
+}
+
+}  // namespace rv::evo::test

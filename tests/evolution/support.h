@@ -1,0 +1,29 @@
+// Helpers for the evolution tests: temporary run directories, a run
+// configuration that trains with the fake trainer, and running a whole
+// evolution in-process.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "evolution/run/config.h"
+#include "evolution/run/evolution_loop.h"
+
+namespace rv::evo::test {
+
+// A fresh empty directory under the build tree (removed first if present).
+std::string temp_dir(const std::string& name);
+
+// A small run on `env` whose trainings are the fake trainer's.
+RunConfig fake_run_config(const std::string& env = "loop", int generations = 3, int individuals = 4);
+std::vector<std::string> fake_trainer_command();
+
+// Creates the run in `dir` and evolves it to the end; returns how it ended.
+LoopEnd evolve(const RunConfig& c, const std::string& dir, const std::atomic<bool>* stop = nullptr);
+// The canonical dump of the run database in `dir`.
+std::string dump(const std::string& dir);
+
+const char* revolvec_binary();
+const char* fake_trainer_binary();
+
+}  // namespace rv::evo::test
