@@ -17,6 +17,7 @@
 #include "envs/registry.h"
 #include "evolution/execute/executor.h"
 #include "evolution/feedback/feedback_provider.h"
+#include "evolution/llm/chat_client.h"
 #include "evolution/operators/make_operator.h"
 #include "evolution/run/config.h"
 #include "evolution/run/evolution_loop.h"
@@ -41,6 +42,15 @@ std::string self_path() {
   return ec ? std::string("revolvec") : p.string();
 }
 
+// What must hold before a run directory is created: a known environment and,
+// for the LLM operator, its key.
+void validate(const RunConfig& c) {
+  if (!envs::find_env(c.run.env)) {
+    throw ConfigError(fmt::format("run.env `{}` is not an environment ({})", c.run.env, envs::env_names()));
+  }
+  if (c.op == OperatorKind::Llm) api_key_from_env(c.llm);
+}
+
 // Opens or creates the run; returns its configuration.
 RunConfig prepare_run(const EvolveArgs& args, std::unique_ptr<RunDir>& dir, std::optional<RunDb>& db) {
   if (args.resume) {
@@ -58,6 +68,7 @@ RunConfig prepare_run(const EvolveArgs& args, std::unique_ptr<RunDir>& dir, std:
     return c;
   }
   RunConfig c = load_config(*args.config, args.set);
+  validate(c);
   std::string root = args.run_dir ? *args.run_dir : (fs::path(c.run.directory) / c.run.name).string();
   dir = std::make_unique<RunDir>(root);
   if (fs::exists(dir->db_path())) {
@@ -99,9 +110,7 @@ int run_evolve(const EvolveArgs& args) {
   std::optional<RunDb> db;
   try {
     RunConfig c = prepare_run(args, dir, db);
-    if (!envs::find_env(c.run.env)) {
-      throw ConfigError(fmt::format("run.env `{}` is not an environment ({})", c.run.env, envs::env_names()));
-    }
+    validate(c);
     std::unique_ptr<Operator> op = make_operator(c, *db);
     std::unique_ptr<Executor> exec = make_executor(c.training);
     std::unique_ptr<FeedbackProvider> feedback = make_feedback(c, dir->root());

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# `revolvec evolve` and `revolvec runs` from the command line: exit codes,
+# messages, a small run with the fake trainer, and reading it back.
+# Usage: evolve_cli_test.sh REVOLVEC FAKE_TRAINER TMPDIR
+set -euo pipefail
+rv="$1"; fake="$2"; tmp="$3"
+rm -rf "$tmp"; mkdir -p "$tmp"
+fails=0; passes=0
+expect() {  # expect CODE PATTERN -- command...
+  local want="$1" pattern="$2"; shift 3
+  set +e; out="$("$@" 2>&1)"; code=$?; set -e
+  if [ "$code" != "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
+    echo "FAIL: $* -> exit $code (want $want), output:"; echo "$out" | head -20; fails=$((fails + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+command="training.command=['$fake', '{program}', '--env', '{env}', '--steps', '{steps}', '--seed', '{seed}', '--out', '{out}']"
+
+printf '[run]\ngenerations = "two"\n[trainng]\n' >"$tmp/bad.toml"
+expect 2 'run.generations. must be an integer' -- "$rv" evolve "$tmp/bad.toml"
+expect 2 'unknown table .trainng.' -- "$rv" evolve "$tmp/bad.toml"
+expect 2 'give a configuration file, or --resume' -- "$rv" evolve
+expect 2 'run.env .nowhere. is not an environment' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/x" --set run.env=nowhere
+expect 2 'needs an API key in \$REVOLVEC_TEST_NO_KEY' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/y" \
+  --set operator.kind=llm --set llm.api_key_env=REVOLVEC_TEST_NO_KEY
+
+run="$tmp/run"
+expect 0 'evolve: best individual' -- "$rv" evolve examples/presets/quick.toml --run-dir "$run" --plain \
+  --set run.generations=2 --set run.individuals=3 --set "$command"
+expect 2 'exists already' -- "$rv" evolve examples/presets/quick.toml --run-dir "$run" --set "$command"
+expect 0 'finished' -- "$rv" evolve --resume "$run" --plain
+expect 0 'generation  phase' -- "$rv" runs show "$run"
+expect 0 '"status": "rated"' -- "$rv" runs show "$run" --json
+expect 0 'best: individual' -- "$rv" runs best "$run"
+expect 0 'wrote individual' -- "$rv" runs best "$run" --emit "$tmp/best.rv"
+expect 0 'ok' -- "$rv" check "$tmp/best.rv"
+expect 0 '#[0-9]* gen' -- "$rv" runs lineage "$run"
+expect 1 '@@' -- "$rv" diff --run "$run" 1 4
+expect 2 'no individual 99' -- "$rv" diff --run "$run" 1 99
+expect 0 'run  *loop  *revolve  *2 of 2' -- "$rv" runs list "$tmp"
+expect 1 'no feedback round is open' -- "$rv" runs close-round "$run"
+expect 2 'no run database' -- "$rv" runs show "$tmp/nothing"
+[ ! -e "$tmp/x" ] && [ ! -e "$tmp/y" ] || { echo "FAIL: a refused run left a directory"; fails=$((fails + 1)); }
+
+echo "evolve_cli: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
