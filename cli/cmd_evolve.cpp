@@ -124,6 +124,7 @@ int run_evolve(const EvolveArgs& args) {
     std::fflush(stdout);
     EvolutionLoop loop(c, *dir, *db, *op, *exec, *feedback, hooks);
     LoopEnd end = loop.run();
+    view.update(loop.progress(), true);
     view.finish();
     print_summary(*db, *dir, end);
     return end == LoopEnd::Stopped ? 130 : end == LoopEnd::BudgetExhausted ? 3 : 0;

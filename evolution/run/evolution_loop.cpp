@@ -173,11 +173,23 @@ bool EvolutionLoop::propose(int g) {
                 fmt::format("slot {} attempt {}: {} {}", slot, a, p.op, p.ok ? p.note : p.diagnostics));
       });
       if (p.ok) write_file_atomic(dir_.program_path(ind.id), ind.program);
+      if (p.llm_calls > 0) write_transcript(ind);
       filled = p.ok;
       report();
     }
   }
   return true;
+}
+
+void EvolutionLoop::write_transcript(const Individual& ind) {
+  nlohmann::json calls = nlohmann::json::array();
+  for (const LlmCallRecord& c : db_.llm_calls(ind.generation, ind.slot, ind.attempt)) {
+    calls.push_back({{"purpose", c.purpose}, {"request", nlohmann::json::parse(c.request, nullptr, false)},
+                     {"response", c.response}, {"http_status", c.http_status}, {"prompt_tokens", c.prompt_tokens},
+                     {"completion_tokens", c.completion_tokens}, {"latency_ms", c.latency_ms}, {"retry", c.attempt},
+                     {"error", c.error}});
+  }
+  write_file_atomic((fs::path(dir_.individual_dir(ind.id)) / "llm.json").string(), calls.dump(2) + "\n");
 }
 
 TrainingJob EvolutionLoop::job_for(Individual& ind) {

@@ -72,6 +72,7 @@ class EvolutionLoop {
   OperatorRequest request_for(int g, int slot, int attempt, int& island);
   ParentInfo parent_info(int64_t id) const;
   TrainingJob job_for(Individual& ind);
+  void write_transcript(const Individual& ind);
   void finish_training(const JobEnd& end);
   bool stopping() const { return hooks_.stop && hooks_.stop->load(); }
   void report();

@@ -32,11 +32,11 @@ std::string LiveView::render_block(const Progress& p) const {
   return s;
 }
 
-void LiveView::update(const Progress& p) {
+void LiveView::update(const Progress& p, bool force) {
   auto now = std::chrono::steady_clock::now();
   double since = std::chrono::duration<double>(now - last_).count();
   if (terminal_) {
-    if (since < 0.2 && drawn_lines_ > 0) return;
+    if (!force && since < 0.2 && drawn_lines_ > 0) return;
     std::string block = render_block(p);
     if (drawn_lines_ > 0) std::fprintf(out_, "\x1b[%dA\x1b[J", drawn_lines_);
     std::fputs(block.c_str(), out_);
@@ -44,7 +44,7 @@ void LiveView::update(const Progress& p) {
   } else {
     std::string line = render_line(p);
     bool new_phase = p.phase != last_phase_ || p.generation != last_generation_;
-    if (line == last_line_ || (!new_phase && since < interval_)) return;
+    if (line == last_line_ || (!force && !new_phase && since < interval_)) return;
     std::fprintf(out_, "%s\n", line.c_str());
     last_line_ = line;
     last_phase_ = p.phase;

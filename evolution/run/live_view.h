@@ -16,7 +16,8 @@ namespace rv::evo {
 class LiveView {
  public:
   LiveView(std::FILE* out, bool terminal, double interval_seconds = 5);
-  void update(const Progress& p);
+  // `force` draws even when the last draw was a moment ago (the final state).
+  void update(const Progress& p, bool force = false);
   void finish();  // leaves the last block on screen
 
  private:

@@ -109,6 +109,7 @@ TEST_CASE("run: crashes, hangs, garbage, NaN and missing results fail their indi
   CHECK(by_name["b"].training_attempts == 2);  // one retry
   CHECK(by_name["c"].status == Status::Rated);
   CHECK(by_name["c"].repair_rounds == 1);
+  CHECK(std::filesystem::exists(RunDir(dir).individual_dir(by_name["c"].id) + "/llm.json"));
   CHECK(by_name["d"].error.find("not valid JSON") != std::string::npos);
   CHECK(by_name["e"].error.find("timeout of 1.5 s") != std::string::npos);
   CHECK(by_name["f"].error.find("fitness") != std::string::npos);
@@ -143,7 +144,7 @@ TEST_CASE("run: simulated feedback rates with Elo from Bradley-Terry preferences
 TEST_CASE("run: human feedback waits for the round to close, then uses the ratings") {
   RunConfig c = fake_run_config("pendulum", 2, 3);
   c.feedback.mode = FeedbackMode::Human;
-  c.feedback.render_videos = false;
+  c.feedback.render_videos = true;
   std::string dir = temp_dir("human");
   std::atomic<bool> stop{false};
   LoopEnd end = LoopEnd::Stopped;
@@ -175,6 +176,9 @@ TEST_CASE("run: human feedback waits for the round to close, then uses the ratin
   std::vector<Individual> g0 = db.generation(0);
   CHECK(*g0[0].fitness > 1500);
   CHECK(g0[0].feedback.find("Satisfactory: keeps the pole upright") != std::string::npos);
+  for (const Individual& i : g0) {
+    CHECK(std::filesystem::file_size(RunDir(dir).individual_dir(i.id) + "/video_0.webm") > 1000);
+  }
   CHECK_THROWS_WITH(submit_comparison(db, {0, g0[0].id, g0[1].id, Outcome::Tie, {}, {}, {}, {}, "t", "late"}),
                     doctest::Contains("not open"));
 }
