@@ -48,7 +48,7 @@ LoopEnd EvolutionLoop::run() {
   for (int g = 0; g < c_.run.generations; ++g) {
     current_ = g;
     if (db_.phase(g) == Phase::Done) {
-      if (threshold_reached()) return LoopEnd::ThresholdReached;
+      if (threshold_reached()) return write_best(), LoopEnd::ThresholdReached;
       continue;
     }
     phase_ = "proposing";
@@ -68,6 +68,7 @@ LoopEnd EvolutionLoop::run() {
     report();
     if (threshold_reached()) return LoopEnd::ThresholdReached;
   }
+  write_best();  // also when a resumed run found every generation done
   return LoopEnd::Finished;
 }
 
