@@ -46,6 +46,7 @@ find_package(doctest REQUIRED CONFIG)
 
 find_package(Torch REQUIRED)  # sets TORCH_LIBRARIES for rl/ and the tests
 add_subdirectory(rl)
+add_subdirectory(evolution)
 add_subdirectory(cli)
 
 enable_testing()

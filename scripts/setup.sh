@@ -24,8 +24,10 @@ packages=(
   # training: LibTorch (CPU) on OpenBLAS (the OpenMP build: without it torch
   # falls back to the reference BLAS, 20x slower); Eigen for acting
   libtorch-dev libopenblas0-openmp libeigen3-dev
-  # tests
-  doctest-dev
+  # the evolution loop: run database (SQLite), the LLM client (libcurl)
+  libsqlite3-dev libcurl4-openssl-dev
+  # tests (cpp-httplib: the fake OpenAI-compatible server of the evolution tests)
+  doctest-dev libcpp-httplib-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # benchmark baselines (/usr/bin/python3 with Debian's numpy and torch)
