@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -50,6 +51,7 @@ struct Timing {
 // What the loop tracks besides the learner, all of it checkpointed.
 struct Progress {
   uint64_t step = 0, episodes = 0;
+  uint64_t float_overflows = 0;  // finite totals beyond float range (see learner_reward)
   double wall_before = 0;  // seconds spent before a resume
   std::size_t curve_rows = 0;
   std::vector<double> fitness, program_returns, env_returns, lengths;  // per training episode
@@ -122,6 +124,7 @@ class Run {
     episode_length_ = 0;
   }
 
+  float learner_reward(double total);
   void step_once();
   void end_episode();
   void log_row();
@@ -147,17 +150,35 @@ double since(Clock::time_point& t) {
   return s;
 }
 
+// The learners train in float. A total that is finite as a double but
+// beyond float range (a program multiplying by 1e300) would reach them as
+// infinity, so it gets the non-finite policy here, counted separately.
+float Run::learner_reward(double total) {
+  if (std::fabs(total) <= std::numeric_limits<float>::max()) return static_cast<float>(total);
+  ++p_.float_overflows;
+  switch (cfg_.nonfinite.policy) {
+    case NonFinitePolicy::Error:
+      throw std::runtime_error("the reward program's total is " + std::to_string(total) + " at step " +
+                               std::to_string(p_.step + 1) + ", beyond the range of the learner's floats");
+    case NonFinitePolicy::Zero:
+      return 0.0f;
+    case NonFinitePolicy::Bound:
+      break;
+  }
+  return static_cast<float>(std::copysign(std::min(cfg_.nonfinite.bound, 3.0e38), total));
+}
+
 void Run::step_once() {
   Clock::time_point t = Clock::now();
   agent_->act(obs_, action_, false, rng_);
   timing_.act += since(t);
   envs::StepResult r = env_->step(action_);
   timing_.env += since(t);
-  double reward = evaluator_.step(env_->variables());
+  float reward = learner_reward(evaluator_.step(env_->variables()));
   timing_.reward += since(t);
   meter_->observe(*env_, r);
   to_float(env_->observation(), next_obs_);
-  agent_->store(obs_, action_, static_cast<float>(reward), next_obs_, r.terminated);
+  agent_->store(obs_, action_, reward, next_obs_, r.terminated);
   episode_program_ += reward;
   episode_env_ += env_->reward();
   ++episode_length_;
@@ -224,6 +245,7 @@ void Run::save_checkpoint() {
   agent_->save_checkpoint(fresh.string());
   Rng::State r = rng_.state();
   json state{{"fingerprint", fingerprint()}, {"step", p_.step}, {"episodes", p_.episodes},
+             {"float_overflows", p_.float_overflows},
              {"wall", seconds()}, {"curve_rows", p_.curve_rows},
              {"rng", {r.s[0], r.s[1], r.s[2], r.s[3], r.spare, r.has_spare}},
              {"agent", agent_->extra_state()}, {"fitness", p_.fitness},
@@ -260,6 +282,7 @@ bool Run::try_resume() {
                   r[4].get<double>(), r[5].get<bool>()});
   p_.step = s.at("step").get<uint64_t>();
   p_.episodes = s.at("episodes").get<uint64_t>();
+  p_.float_overflows = s.at("float_overflows").get<uint64_t>();
   p_.wall_before = s.at("wall").get<double>();
   p_.curve_rows = s.at("curve_rows").get<std::size_t>();
   p_.fitness = s.at("fitness").get<std::vector<double>>();
@@ -329,7 +352,8 @@ json Run::result_json(const std::string& status, const std::string& error, const
          {"seed", cfg_.seed}, {"program", text_}, {"config", describe_config(cfg_)},
          {"episodes", p_.episodes}, {"updates", agent_->updates()},
          {"component_stats", json::parse(evaluator_.stats().to_json())},
-         {"nonfinite", {{"replacements", evaluator_.nonfinite_replacements()}, {"per_output", nonfinite}}},
+         {"nonfinite", {{"replacements", evaluator_.nonfinite_replacements() + p_.float_overflows},
+                        {"per_output", nonfinite}, {"float_overflows", p_.float_overflows}}},
          {"training", {{"fitness_last10", mean_of(last10(p_.fitness))},
                        {"program_return_last10", mean_of(last10(p_.program_returns))},
                        {"env_return_last10", mean_of(last10(p_.env_returns))}}},

@@ -69,10 +69,26 @@ TEST_CASE("a reward rejected by the `error` policy stops the run with a clear er
   CHECK(test::read_json(out / "result.json")["status"] == "failed");
 }
 
+TEST_CASE("a total beyond float range gets the non-finite policy, counted") {
+  test::Program p = test::program_from_text(
+      "reward r for pendulum(pole_angle: float) {\n    component c = 1e300 * (pole_angle + 2.0)\n}\n");
+  TrainConfig c = test::quick_sac(300);
+  fs::path out = test::scratch("rl_float_overflow");
+  TrainOutcome o = train(p.checked(), p.text, c, out.string());
+  REQUIRE_MESSAGE(o.ok, o.error);  // bounded to 1e6: the learner sees large but finite rewards
+  nlohmann::json r = test::read_json(out / "result.json");
+  CHECK(r["nonfinite"]["float_overflows"].get<uint64_t>() == 300);
+  CHECK(r["nonfinite"]["replacements"].get<uint64_t>() >= 300);
+  c.nonfinite.policy = NonFinitePolicy::Error;
+  o = train(p.checked(), p.text, c, test::scratch("rl_float_overflow_error").string());
+  CHECK_FALSE(o.ok);
+  CHECK(o.error.find("beyond the range of the learner's floats") != std::string::npos);
+}
+
 TEST_CASE("a non-finite loss stops the run and keeps its state") {
   test::Program p = test::program_from_text(
-      "reward r for pendulum(pole_angle: float) {\n    let huge = 1e300\n"
-      "    component c = huge * (pole_angle + 2.0)\n}\n");
+      "reward r for pendulum(pole_angle: float) {\n    let huge = 1e30\n"
+      "    component c = huge * (pole_angle + 2.0)\n}\n");  // fits a float; its square does not
   TrainConfig c = test::quick_sac(800);
   c.checkpoint_every = 50;
   c.sac.learning_starts = 300;  // a few checkpoints before the first (diverging) update
