@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "bench/handwritten_rewards.h"
+#include "bench/mvec_floor.h"
 #include "compiler/frontend.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
@@ -185,6 +186,10 @@ int main(int argc, char** argv) {
   std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, libmvec)\n\n");
   std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
               batched_rows.c_str());
+  if (__builtin_cpu_supports("avx2")) {
+    std::printf("\nFloor for box 13 at N = 1024: its three exp and one sqrt per environment through the same\n"
+                "libmvec AVX2 calls, nothing else: %.2f ns per environment.\n", exp3_sqrt_floor_ns(1024));
+  }
   std::printf("\n### compile latency, source text to callable (ms, after the first compile)\n\n");
   std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 |\n|---|---|---|---|---|\n%s", latency_rows.c_str());
   return 0;

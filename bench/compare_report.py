@@ -69,23 +69,28 @@ def svg(curves, expert, path):
 
 def main():
     out, envs, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
-    lines, curves, expert = [], {}, {}
+    lines, curves, expert, per_seed, expert_seeds = [], {}, {}, {}, {}
     for env in envs:
         curves[env] = {}
-        expert[env] = mean([expert_fitness(os.path.join(out, "expert", f"{env}-{s}")) for s in seeds])
+        expert_seeds[env] = [expert_fitness(os.path.join(out, "expert", f"{env}-{s}")) for s in seeds]
+        expert[env] = mean(expert_seeds[env])
         for strategy in ["revolve", "eureka"]:
             runs = [best_so_far(os.path.join(out, "runs", f"{env}-{strategy}-{s}", "run.db")) for s in seeds]
             runs = [r for r in runs if r]
             n = min(len(r) for r in runs)
             curves[env][strategy] = [sum(r[g] for r in runs) / len(runs) for g in range(n)]
+            per_seed[(env, strategy)] = [r[n - 1] for r in runs]
     n = max(len(c) for e in curves.values() for c in e.values())
-    lines.append("| environment | method | " + " | ".join(f"gen {g}" for g in range(n)) + " | final best |")
-    lines.append("|---|---|" + "---:|" * (n + 1))
+    show = lambda xs: ", ".join("-" if x is None else f"{x:.3f}" for x in xs)
+    lines.append("| environment | method | " + " | ".join(f"gen {g}" for g in range(n)) + " | final best | per seed |")
+    lines.append("|---|---|" + "---:|" * (n + 1) + "---|")
     for env in envs:
         for strategy, c in curves[env].items():
-            lines.append(f"| {env} | {strategy} | " + " | ".join(f"{v:.3f}" for v in c) + f" | {c[-1]:.3f} |")
+            lines.append(f"| {env} | {strategy} | " + " | ".join(f"{v:.3f}" for v in c) +
+                         f" | {c[-1]:.3f} | {show(per_seed[(env, strategy)])} |")
         e = expert[env]
-        lines.append(f"| {env} | expert reward | " + " | ".join("" for _ in range(n)) + f" | {e:.3f} |" if e is not None
+        lines.append(f"| {env} | expert reward | " + " | ".join("" for _ in range(n)) +
+                     f" | {e:.3f} | {show(expert_seeds[env])} |" if e is not None
                      else f"| {env} | expert reward | (no result) |")
     table = "\n".join(lines) + f"\n\n(mean over seeds {', '.join(seeds)})\n"
     with open(os.path.join(out, "table.md"), "w") as f:

@@ -49,6 +49,7 @@ struct Dqn::Impl {
   EigenMlp trunk;  // acting through network A, mapped without copying
   DenseLayerView value1{}, value2{}, adv1{}, adv2{};
   std::vector<float> td;
+  std::vector<float> q_out;  // acting: network A's Q-values, reused
 
   Impl(std::size_t obs_n, std::size_t n_actions, DqnConfig c)
       : cfg(std::move(c)), obs_dim(static_cast<int>(obs_n)), actions(static_cast<int>(n_actions)),
@@ -66,6 +67,7 @@ struct Dqn::Impl {
     rew = torch::empty({n, 1});
     done = torch::empty({n, 1});
     weights = torch::empty({n, 1});
+    q_out.resize(static_cast<std::size_t>(actions));
     rebuild_views();
   }
 
@@ -77,17 +79,17 @@ struct Dqn::Impl {
     adv2 = view_of(a->adv2, false);
   }
 
-  // Q-values of network A for one observation, with Eigen.
-  std::vector<float> q(std::span<const float> x) {
+  // Q-values of network A for one observation, with Eigen (valid until the
+  // next call; no allocation).
+  std::span<const float> q(std::span<const float> x) {
     std::span<const float> h = trunk.forward(x);
     float v = trunk.apply(value2, trunk.apply(value1, h, 0), 1)[0];
     std::span<const float> adv = trunk.apply(adv2, trunk.apply(adv1, h, 2), 3);
     float mean = 0;
     for (float z : adv) mean += z;
     mean /= static_cast<float>(adv.size());
-    std::vector<float> out(adv.size());
-    for (std::size_t k = 0; k < adv.size(); ++k) out[k] = v + adv[k] - mean;
-    return out;
+    for (std::size_t k = 0; k < adv.size(); ++k) q_out[k] = v + adv[k] - mean;
+    return q_out;
   }
 
   static void step(torch::optim::Adam& opt, const torch::Tensor& loss) {
@@ -103,15 +105,19 @@ struct Dqn::Impl {
                            rew.data_ptr<float>(), next_obs.data_ptr<float>(), done.data_ptr<float>());
     std::copy(s.weights.begin(), s.weights.end(), weights.data_ptr<float>());
     torch::Tensor index = act.to(torch::kLong);
-    // 2. Clipped double Q target: A's greedy action, valued by the smaller target.
+    // 2. Clipped double Q target: A's greedy action, valued by the smaller
+    // target. A sees s and s' in one batch (half the dispatch overhead); only
+    // its s half carries gradients.
+    int64_t n = obs.size(0);
+    torch::Tensor qa_both = a->forward(torch::cat({obs, next_obs}, 0));
     torch::Tensor y;
     {
       torch::NoGradGuard no_grad;
-      y = clipped_double_q_target(rew, done, cfg.gamma, a->forward(next_obs), a_target->forward(next_obs),
-                                  b_target->forward(next_obs));
+      y = clipped_double_q_target(rew, done, cfg.gamma, qa_both.slice(0, n).detach(),
+                                  a_target->forward(next_obs), b_target->forward(next_obs));
     }
     // 3. Both networks regress on it, weighted by importance.
-    torch::Tensor qa_now = a->forward(obs).gather(1, index);
+    torch::Tensor qa_now = qa_both.slice(0, 0, n).gather(1, index);
     torch::Tensor qb_now = b->forward(obs).gather(1, index);
     torch::Tensor td_a = qa_now - y, td_b = qb_now - y;
     torch::Tensor loss_a = (weights * huber(td_a, cfg.huber_delta)).mean();
@@ -146,11 +152,14 @@ Dqn::~Dqn() = default;
 
 std::size_t Dqn::buffer_size() const { return impl_->replay.buffer().size(); }
 
-std::vector<float> Dqn::q_values(std::span<const float> obs) { return impl_->q(obs); }
+std::vector<float> Dqn::q_values(std::span<const float> obs) {
+  std::span<const float> q = impl_->q(obs);
+  return {q.begin(), q.end()};
+}
 
 int Dqn::act(std::span<const float> obs, bool deterministic, Rng& rng) {
   if (!deterministic && rng.uniform() < epsilon_) return static_cast<int>(rng.below(impl_->actions));
-  std::vector<float> q = impl_->q(obs);
+  std::span<const float> q = impl_->q(obs);
   return static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
 }
 

@@ -44,7 +44,7 @@ inline DenseLayerView view_of(const torch::nn::Linear& l, bool relu) {
 inline void polyak(torch::nn::Module& source, torch::nn::Module& target, double tau) {
   torch::NoGradGuard no_grad;
   std::vector<torch::Tensor> s = source.parameters(), t = target.parameters();
-  for (std::size_t k = 0; k < s.size(); ++k) t[k].mul_(1.0 - tau).add_(s[k], tau);
+  for (std::size_t k = 0; k < s.size(); ++k) t[k].lerp_(s[k], tau);  // t + tau (s - t), one kernel
 }
 
 // target <- source, parameter by parameter (targets start equal).

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job on its embedded default, from a fresh machine: install the
-# packages, build, then check, format and diff the shipped reward programs
-# (the paper's best rewards, its expert rewards and a mutation). No network
-# beyond Debian's package mirror, no API key.
+# packages, build, check the shipped reward programs, then evolve rewards
+# with the quick preset (the small `loop` driving task, the offline
+# operator, real DQN trainings: a few minutes on two cores) and show the
+# best program against the expert reward it started from. No network beyond
+# Debian's package mirror, no API key.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -22,3 +24,15 @@ echo "== revolvec fmt --check: every shipped program is in canonical form"
 echo
 echo "== revolvec diff: the mutation of appendix F (box 12) applied to box 14"
 "$rv" diff examples/paper/box14_revolve_auto_driving.rv examples/paper/box12_mutation_of_box14.rv || true
+
+echo
+echo "== revolvec evolve: the quick preset (offline operator, 4 generations of 6 trainings)"
+run="${REVOLVEC_BUILD_DIR:-$root/build}/demo/quick"
+rm -rf "$run"
+"$rv" evolve examples/presets/quick.toml --run-dir "$run" --plain --interval 30
+echo
+"$rv" runs show "$run"
+echo
+echo "== revolvec diff: the expert reward against the best evolved program"
+"$rv" runs best "$run" --emit "$run/best_program.rv" >/dev/null
+"$rv" diff envs/loop/expert.rv "$run/best_program.rv" || true

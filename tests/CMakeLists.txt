@@ -53,7 +53,8 @@ add_executable(rv_rl_tests
   rl/targets_test.cpp
   rl/agent_test.cpp
   rl/trainer_test.cpp
-  rl/learning_test.cpp)
+  rl/learning_test.cpp
+  rl/alloc_test.cpp)
 target_link_libraries(rv_rl_tests PRIVATE rv_trainer ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json doctest::doctest)
 target_include_directories(rv_rl_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(rv_rl_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
