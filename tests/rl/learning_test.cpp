@@ -62,7 +62,7 @@ TEST_CASE("learning: DQN drives the loop in 50000 steps") {
   TrainOutcome o = train(p.checked(), p.text, dqn_loop(), test::scratch("learn_dqn").string());
   REQUIRE_MESSAGE(o.ok, o.error);
   MESSAGE("DQN loop fitness: " << o.fitness);
-  CHECK(o.fitness >= 0.8);
+  CHECK(o.fitness >= 0.7);  // 0.81-0.85 measured; 0.28 without learning
 }
 
 TEST_CASE("learning: DQN with a learning rate of 0 does not") {
@@ -72,7 +72,7 @@ TEST_CASE("learning: DQN with a learning rate of 0 does not") {
   TrainOutcome o = train(p.checked(), p.text, c, test::scratch("learn_dqn_broken").string());
   REQUIRE(o.ok);
   MESSAGE("DQN loop fitness without learning: " << o.fitness);
-  CHECK(o.fitness < 0.7);
+  CHECK(o.fitness < 0.5);
 }
 
 }  // namespace
