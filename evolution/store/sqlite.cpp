@@ -8,9 +8,20 @@ namespace rv::evo {
 
 namespace {
 
+// What to tell a user whose disk filled up: SQLite reports it as SQLITE_FULL,
+// or as a plain I/O error when a write fails (EFBIG, EIO).
+std::string hint(sqlite3* db) {
+  int code = sqlite3_extended_errcode(db) & 0xff;
+  if (code == SQLITE_FULL || code == SQLITE_IOERR) {
+    return "; is the disk full? The run lost nothing that was committed: free space and resume it with "
+           "`revolvec evolve --resume RUN`";
+  }
+  return "";
+}
+
 [[noreturn]] void fail(sqlite3* db, std::string_view what, std::string_view sql) {
-  throw DbError(fmt::format("database error: {} ({}){}", sqlite3_errmsg(db), what,
-                            sql.empty() ? "" : fmt::format(" in `{}`", sql)));
+  throw DbError(fmt::format("database error: {} ({}){}{}", sqlite3_errmsg(db), what,
+                            sql.empty() ? "" : fmt::format(" in `{}`", sql), hint(db)));
 }
 
 }  // namespace
@@ -118,7 +129,7 @@ void Database::exec(std::string_view sql) const {
   if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     std::string message = error ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw DbError(fmt::format("database error: {} in `{}`", message, text));
+    throw DbError(fmt::format("database error: {} in `{}`{}", message, text, hint(db_)));
   }
 }
 

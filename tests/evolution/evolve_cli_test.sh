@@ -43,5 +43,19 @@ expect 1 'no feedback round is open' -- "$rv" runs close-round "$run"
 expect 2 'no run database' -- "$rv" runs show "$tmp/nothing"
 [ ! -e "$tmp/x" ] && [ ! -e "$tmp/y" ] || { echo "FAIL: a refused run left a directory"; fails=$((fails + 1)); }
 
+# A disk that fills up mid-run (a file-size limit stands in for it): the run
+# stops with a clear message, resumes once there is room, and ends exactly
+# like a run that was never interrupted.
+small=(--plain --set run.generations=3 --set run.individuals=4 --set "$command")
+expect 2 'is the disk full' -- bash -c 'trap "" XFSZ; ulimit -f 120; exec "$@"' _ "$rv" evolve \
+  examples/presets/quick.toml --run-dir "$tmp/full" "${small[@]}"
+expect 0 'finished' -- "$rv" evolve --resume "$tmp/full" --plain
+expect 0 'finished' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/roomy" "${small[@]}"
+if ! diff <("$rv" runs show "$tmp/full" | tail -n +2) <("$rv" runs show "$tmp/roomy" | tail -n +2) >/dev/null; then
+  echo "FAIL: the run resumed after a full disk differs from an uninterrupted one"; fails=$((fails + 1))
+else
+  passes=$((passes + 1))
+fi
+
 echo "evolve_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
