@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "rl/dueling_net.h"
 #include "rl/prioritized_replay.h"
 #include "rl/targets.h"
 #include "rl/torch_nets.h"
@@ -37,41 +38,105 @@ struct DuelingImpl : torch::nn::Module {
 };
 TORCH_MODULE(Dueling);
 
+// Raw pointers to a module's ten parameter arrays (registration order).
+DuelingParams params_of(torch::nn::Module& net) {
+  DuelingParams p{};
+  std::vector<torch::Tensor> t = net.parameters();
+  for (std::size_t k = 0; k < p.size(); ++k) p[k] = t[k].data_ptr<float>();
+  return p;
+}
+
+// Adam's moments for one network, as tensors shaped like its parameters
+// (so a checkpoint is one torch::save file), and the step count.
+struct AdamMoments {
+  std::vector<torch::Tensor> m, v;
+  long step = 0;
+
+  explicit AdamMoments(torch::nn::Module& net) {
+    for (const torch::Tensor& p : net.parameters()) {
+      m.push_back(torch::zeros_like(p).detach());
+      v.push_back(torch::zeros_like(p).detach());
+    }
+  }
+  std::vector<torch::Tensor> to_tensors() const {
+    std::vector<torch::Tensor> all = m;
+    all.insert(all.end(), v.begin(), v.end());
+    all.push_back(torch::tensor({static_cast<int64_t>(step)}));
+    return all;
+  }
+  void from_tensors(const std::vector<torch::Tensor>& all) {
+    if (all.size() != 2 * m.size() + 1) throw std::runtime_error("DQN checkpoint: optimiser state of the wrong shape");
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      m[k].copy_(all[k]);
+      v[k].copy_(all[m.size() + k]);
+    }
+    step = static_cast<long>(all.back().item<int64_t>());
+  }
+  void apply(const DuelingParams& p, const DuelingGrads& g, const AdamConfig& cfg) {
+    ++step;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      std::size_t n = g[k].size();
+      adam_step({p[k], n}, g[k], {m[k].data_ptr<float>(), n}, {v[k].data_ptr<float>(), n}, step, cfg);
+    }
+  }
+};
+
+void polyak(const DuelingParams& source, const DuelingParams& target, const DuelingShape& shape, float tau) {
+  std::array<int, 10> n = shape.sizes();
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    polyak_arrays({source[k], static_cast<std::size_t>(n[k])}, {target[k], static_cast<std::size_t>(n[k])}, tau);
+  }
+}
+
 }  // namespace
 
 struct Dqn::Impl {
   DqnConfig cfg;
-  int obs_dim, actions;
-  Dueling a, b, a_target, b_target;
-  std::unique_ptr<torch::optim::Adam> a_opt, b_opt;
+  DuelingShape shape;
+  Dueling a, b, a_target, b_target;  // the parameters' owners (torch::save)
+  DuelingParams pa{}, pb{}, pa_target{}, pb_target{};
+  AdamMoments a_adam, b_adam;
+  AdamConfig adam;
   PrioritizedReplay replay;
-  torch::Tensor obs, act, rew, next_obs, done, weights;
+  // One minibatch and the passes over it (allocated once).
+  AlignedFloats obs, next_obs;
+  std::vector<float> act, rew, done;
+  std::vector<int> greedy, taken;  // A's greedy action at s'; the stored action
+  std::vector<float> y, dq_a, dq_b, td_a, td_b;
+  DuelingBatch next_pass, a_pass, b_pass;
+  DuelingGrads grads;
   EigenMlp trunk;  // acting through network A, mapped without copying
   DenseLayerView value1{}, value2{}, adv1{}, adv2{};
-  std::vector<float> td;
   std::vector<float> q_out;  // acting: network A's Q-values, reused
 
   Impl(std::size_t obs_n, std::size_t n_actions, DqnConfig c)
-      : cfg(std::move(c)), obs_dim(static_cast<int>(obs_n)), actions(static_cast<int>(n_actions)),
-        a(obs_dim, actions, cfg.trunk, cfg.stream), b(obs_dim, actions, cfg.trunk, cfg.stream),
-        a_target(obs_dim, actions, cfg.trunk, cfg.stream), b_target(obs_dim, actions, cfg.trunk, cfg.stream),
-        replay(cfg.buffer_size, obs_n, 1, cfg.per_alpha) {
+      : cfg(std::move(c)),
+        shape{static_cast<int>(obs_n), static_cast<int>(n_actions), cfg.trunk, cfg.stream},
+        a(shape.obs, shape.actions, cfg.trunk, cfg.stream), b(shape.obs, shape.actions, cfg.trunk, cfg.stream),
+        a_target(shape.obs, shape.actions, cfg.trunk, cfg.stream),
+        b_target(shape.obs, shape.actions, cfg.trunk, cfg.stream), a_adam(*a), b_adam(*b),
+        replay(cfg.buffer_size, obs_n, 1, cfg.per_alpha), next_pass(shape, static_cast<int>(cfg.batch_size)),
+        a_pass(shape, static_cast<int>(cfg.batch_size)), b_pass(shape, static_cast<int>(cfg.batch_size)),
+        grads(make_grads(shape)) {
     copy_parameters(*a, *a_target);
     copy_parameters(*b, *b_target);
-    a_opt = std::make_unique<torch::optim::Adam>(a->parameters(), torch::optim::AdamOptions(cfg.learning_rate));
-    b_opt = std::make_unique<torch::optim::Adam>(b->parameters(), torch::optim::AdamOptions(cfg.learning_rate));
-    auto n = static_cast<int64_t>(cfg.batch_size);
-    obs = torch::empty({n, obs_dim});
-    next_obs = torch::empty({n, obs_dim});
-    act = torch::empty({n, 1});
-    rew = torch::empty({n, 1});
-    done = torch::empty({n, 1});
-    weights = torch::empty({n, 1});
-    q_out.resize(static_cast<std::size_t>(actions));
+    adam.lr = static_cast<float>(cfg.learning_rate);
+    std::size_t n = cfg.batch_size;
+    obs.resize(n * obs_n);
+    next_obs.resize(n * obs_n);
+    for (auto* v : {&act, &rew, &done, &y, &dq_a, &dq_b, &td_a, &td_b}) v->resize(n);
+    greedy.resize(n);
+    taken.resize(n);
+    q_out.resize(n_actions);
     rebuild_views();
   }
 
+  // After construction and after a checkpoint replaced the tensors.
   void rebuild_views() {
+    pa = params_of(*a);
+    pb = params_of(*b);
+    pa_target = params_of(*a_target);
+    pb_target = params_of(*b_target);
     trunk = EigenMlp({view_of(a->trunk, true)});
     value1 = view_of(a->value1, true);
     value2 = view_of(a->value2, false);
@@ -92,54 +157,79 @@ struct Dqn::Impl {
     return q_out;
   }
 
-  static void step(torch::optim::Adam& opt, const torch::Tensor& loss) {
-    opt.zero_grad();
-    loss.backward();
-    opt.step();
+  // Clipped double Q target into `y`: A's greedy action at s', valued by the
+  // smaller of the two targets (rl/targets.h has the same in LibTorch).
+  void bootstrap_targets(int n) {
+    const auto k = static_cast<std::size_t>(shape.actions);
+    std::span<const float> qa = next_pass.forward(pa, next_obs.data(), n);
+    for (int i = 0; i < n; ++i) {
+      auto row = qa.subspan(static_cast<std::size_t>(i) * k, k);
+      greedy[static_cast<std::size_t>(i)] = static_cast<int>(std::max_element(row.begin(), row.end()) - row.begin());
+    }
+    std::span<const float> qt = next_pass.forward(pa_target, next_obs.data(), n);
+    for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = qt[static_cast<std::size_t>(i) * k + static_cast<std::size_t>(greedy[static_cast<std::size_t>(i)])];
+    qt = next_pass.forward(pb_target, next_obs.data(), n);
+    for (int i = 0; i < n; ++i) {
+      auto u = static_cast<std::size_t>(i);
+      float smaller = std::min(y[u], qt[u * k + static_cast<std::size_t>(greedy[u])]);
+      y[u] = rew[u] + static_cast<float>(cfg.gamma) * (1.0f - done[u]) * smaller;
+    }
   }
 
-  DqnStats update(double beta, Rng& rng, std::size_t count) {
-    // 1. Sample by priority.
-    PrioritizedSample s = replay.sample(cfg.batch_size, beta, rng);
-    replay.buffer().gather(s.indices, obs.data_ptr<float>(), act.data_ptr<float>(),
-                           rew.data_ptr<float>(), next_obs.data_ptr<float>(), done.data_ptr<float>());
-    std::copy(s.weights.begin(), s.weights.end(), weights.data_ptr<float>());
-    torch::Tensor index = act.to(torch::kLong);
-    // 2. Clipped double Q target: A's greedy action, valued by the smaller
-    // target. A sees s and s' in one batch (half the dispatch overhead); only
-    // its s half carries gradients.
-    int64_t n = obs.size(0);
-    torch::Tensor qa_both = a->forward(torch::cat({obs, next_obs}, 0));
-    torch::Tensor y;
-    {
-      torch::NoGradGuard no_grad;
-      y = clipped_double_q_target(rew, done, cfg.gamma, qa_both.slice(0, n).detach(),
-                                  a_target->forward(next_obs), b_target->forward(next_obs));
+  // Q(s, a) of one network on the batch, its TD errors against `y`, the
+  // weighted Huber loss's gradient by Q into `dq`; returns the loss.
+  double regress(DuelingBatch& pass, const DuelingParams& p, const std::vector<float>& w,
+                 std::vector<float>& dq, std::vector<float>& td_out, double& q_sum) {
+    const int n = static_cast<int>(w.size());
+    const auto k = static_cast<std::size_t>(shape.actions);
+    const auto delta = static_cast<float>(cfg.huber_delta);
+    std::span<const float> q_all = pass.forward(p, obs.data(), n);
+    double loss = 0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      taken[i] = static_cast<int>(act[i]);
+      float q_taken = q_all[i * k + static_cast<std::size_t>(taken[i])];
+      float e = q_taken - y[i], mag = std::abs(e);
+      q_sum += q_taken;
+      td_out[i] = e;
+      loss += w[i] * (mag < delta ? 0.5f * e * e : delta * (mag - 0.5f * delta));
+      dq[i] = w[i] * (mag < delta ? e : std::copysign(delta, e)) / static_cast<float>(n);
     }
-    // 3. Both networks regress on it, weighted by importance.
-    torch::Tensor qa_now = qa_both.slice(0, 0, n).gather(1, index);
-    torch::Tensor qb_now = b->forward(obs).gather(1, index);
-    torch::Tensor td_a = qa_now - y, td_b = qb_now - y;
-    torch::Tensor loss_a = (weights * huber(td_a, cfg.huber_delta)).mean();
-    torch::Tensor loss_b = (weights * huber(td_b, cfg.huber_delta)).mean();
-    DqnStats st;
-    st.loss = loss_a.item<double>() + loss_b.item<double>();
-    check_finite(st.loss, "DQN: the loss", count);
-    step(*a_opt, loss_a);
-    step(*b_opt, loss_b);
-    // 4. New priorities: the larger TD error of the two networks.
-    torch::Tensor err = torch::max(td_a.detach().abs(), td_b.detach().abs()).flatten().contiguous();
-    td.assign(err.data_ptr<float>(), err.data_ptr<float>() + err.numel());
-    replay.update(s.indices, td);
-    // 5. Targets follow slowly.
-    polyak(*a, *a_target, cfg.tau);
-    polyak(*b, *b_target, cfg.tau);
-    st.q_mean = qa_now.mean().item<double>();
-    st.td_mean = err.mean().item<double>();
-    st.beta = beta;
-    return st;
+    return loss / n;
   }
+
+  DqnStats update(double beta, Rng& rng, std::size_t count);
 };
+
+// 1. sample by priority; 2. clipped double Q target; 3. both networks
+// regress on it, weighted by importance; 4. new priorities, the larger TD
+// error of the two; 5. targets follow slowly.
+DqnStats Dqn::Impl::update(double beta, Rng& rng, std::size_t count) {
+  PrioritizedSample s = replay.sample(cfg.batch_size, beta, rng);
+  replay.buffer().gather(s.indices, obs.data(), act.data(), rew.data(), next_obs.data(), done.data());
+  const int n = static_cast<int>(s.indices.size());
+  bootstrap_targets(n);
+  double q_sum = 0, ignored = 0;
+  DqnStats st;
+  st.loss = regress(a_pass, pa, s.weights, dq_a, td_a, q_sum);
+  st.loss += regress(b_pass, pb, s.weights, dq_b, td_b, ignored);
+  check_finite(st.loss, "DQN: the loss", count);
+  a_pass.backward(pa, dq_a, taken, grads);
+  a_adam.apply(pa, grads, adam);
+  b_pass.backward(pb, dq_b, taken, grads);
+  b_adam.apply(pb, grads, adam);
+  double td_sum = 0;
+  for (std::size_t i = 0; i < td_a.size(); ++i) {
+    td_a[i] = std::max(std::abs(td_a[i]), std::abs(td_b[i]));
+    td_sum += td_a[i];
+  }
+  replay.update(s.indices, td_a);
+  polyak(pa, pa_target, shape, static_cast<float>(cfg.tau));
+  polyak(pb, pb_target, shape, static_cast<float>(cfg.tau));
+  st.q_mean = q_sum / n;
+  st.td_mean = td_sum / n;
+  st.beta = beta;
+  return st;
+}
 
 Dqn::Dqn(std::size_t obs_dim, std::size_t actions, DqnConfig config, uint64_t seed)
     : epsilon_(config.epsilon_start) {
@@ -158,7 +248,7 @@ std::vector<float> Dqn::q_values(std::span<const float> obs) {
 }
 
 int Dqn::act(std::span<const float> obs, bool deterministic, Rng& rng) {
-  if (!deterministic && rng.uniform() < epsilon_) return static_cast<int>(rng.below(impl_->actions));
+  if (!deterministic && rng.uniform() < epsilon_) return static_cast<int>(rng.below(impl_->shape.actions));
   std::span<const float> q = impl_->q(obs);
   return static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
 }
@@ -192,8 +282,8 @@ void Dqn::save_checkpoint(const std::string& dir) const {
   save_to_file(m.b, dir + "/b.pt");
   save_to_file(m.a_target, dir + "/a_target.pt");
   save_to_file(m.b_target, dir + "/b_target.pt");
-  save_to_file(*m.a_opt, dir + "/a_opt.pt");
-  save_to_file(*m.b_opt, dir + "/b_opt.pt");
+  save_to_file(m.a_adam.to_tensors(), dir + "/a_opt.pt");
+  save_to_file(m.b_adam.to_tensors(), dir + "/b_opt.pt");
   m.replay.save(dir + "/replay");
 }
 
@@ -203,8 +293,11 @@ void Dqn::load_checkpoint(const std::string& dir) {
   torch::load(m.b, dir + "/b.pt");
   torch::load(m.a_target, dir + "/a_target.pt");
   torch::load(m.b_target, dir + "/b_target.pt");
-  torch::load(*m.a_opt, dir + "/a_opt.pt");
-  torch::load(*m.b_opt, dir + "/b_opt.pt");
+  std::vector<torch::Tensor> a_state, b_state;  // torch::load appends to a vector
+  torch::load(a_state, dir + "/a_opt.pt");
+  m.a_adam.from_tensors(a_state);
+  torch::load(b_state, dir + "/b_opt.pt");
+  m.b_adam.from_tensors(b_state);
   m.replay.load(dir + "/replay");
   m.rebuild_views();
 }

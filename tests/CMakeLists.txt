@@ -51,6 +51,7 @@ add_executable(rv_rl_tests
   rl/rl_test_support.cpp
   rl/replay_test.cpp
   rl/targets_test.cpp
+  rl/dueling_test.cpp
   rl/agent_test.cpp
   rl/trainer_test.cpp
   rl/learning_test.cpp
