@@ -187,8 +187,10 @@ int main(int argc, char** argv) {
   std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
               batched_rows.c_str());
   if (__builtin_cpu_supports("avx2")) {
-    std::printf("\nFloor for box 13 at N = 1024: its three exp and one sqrt per environment through the same\n"
-                "libmvec AVX2 calls, nothing else: %.2f ns per environment.\n", exp3_sqrt_floor_ns(1024));
+    std::printf("\nFloor for box 13 at N = 1024: its three exp and one sqrt per environment through\n"
+                "libmvec's vector calls, nothing else: AVX2 (4 wide) %.2f ns", exp3_sqrt_floor_ns(1024, 4));
+    if (__builtin_cpu_supports("avx512f")) std::printf(", AVX-512 (8 wide, what the JIT uses here) %.2f ns", exp3_sqrt_floor_ns(1024, 8));
+    std::printf(" per environment.\n");
   }
   std::printf("\n### compile latency, source text to callable (ms, after the first compile)\n\n");
   std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 |\n|---|---|---|---|---|\n%s", latency_rows.c_str());

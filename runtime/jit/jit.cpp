@@ -18,6 +18,7 @@
 
 #include "runtime/jit/codegen.h"
 #include "runtime/jit/compiled_reward.h"
+#include "runtime/jit/vector_library.h"
 
 namespace rv {
 
@@ -118,13 +119,15 @@ class Engine {
 };
 
 // The library functions the optimiser may assume: glibc's, with libmvec's
-// vector variants when `vector_math`; `pow` is withheld so that calls are
+// vector variants when `vector_math` (LLVM's table plus vector_library.h's);
+// `pow` is withheld so that calls are
 // never rewritten (pow(2, x) to exp2(x) can differ in the last bit from the
 // interpreter).
 llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector_math) {
   llvm::TargetLibraryInfoImpl tlii(triple);
   if (vector_math) {
     tlii.addVectorizableFunctionsFromVecLib(llvm::TargetLibraryInfoImpl::LIBMVEC_X86, triple);
+    tlii.addVectorizableFunctions(vector_library().extra);
   }
   tlii.setUnavailable(llvm::LibFunc_pow);
   return tlii;
@@ -166,6 +169,11 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
   std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
+  if (entry == Entry::Batch && o.vector_math && vector_library().wide) {
+    for (llvm::Function& f : *m) {
+      if (!f.isDeclaration()) f.addFnAttr("prefer-vector-width", "512");  // 8 environments per step
+    }
+  }
   optimise(*m, tm, o.opt, entry, entry == Entry::Batch && o.vector_math);
   return m;
 }

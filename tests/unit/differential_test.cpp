@@ -97,17 +97,25 @@ TEST_CASE("the batched path with scalar libm agrees with the step path bit for b
   }
 }
 
-// With libmvec the batch entry's exp, log, sin and cos are vector functions
-// that differ from scalar libm by at most a few ulp; measured here per
-// function over inputs across their whole useful range.
+// With libmvec the batch entry's exp, log, sin, cos, tanh, atan, atan2,
+// expm1, log1p, log2 and log10 are vector functions (4 or, on AVX-512
+// hosts, 8 wide) that differ from scalar libm by at most a few ulp; measured
+// here per function over inputs across their whole useful range.
 TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
-  const char* functions[] = {"exp", "log", "sin", "cos", "sigmoid", "softplus"};
+  struct Case {
+    const char* call;  // over `speed`
+    bool positive;     // needs x > 0: spread over many decades instead
+  };
+  const Case cases[] = {{"exp(speed)", false},    {"log(speed)", true},      {"sin(speed)", false},
+                        {"cos(speed)", false},    {"sigmoid(speed)", false}, {"softplus(speed)", false},
+                        {"tanh(speed)", false},   {"atan(speed)", false},    {"atan2(speed, 0.7)", false},
+                        {"atan2(-1.5, speed)", false}, {"expm1(speed)", false}, {"log1p(speed)", true},
+                        {"log2(speed)", true},    {"log10(speed)", true}};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-700.0, 700.0);
   const int n = 1024;
-  for (const char* f : functions) {
-    std::string text = std::string("reward r for driving(speed: float) {\n    component c = ") + f +
-                       "(speed)\n}\n";
+  for (const Case& c : cases) {
+    std::string text = std::string("reward r for driving(speed: float) {\n    component c = ") + c.call + "\n}\n";
     FrontendResult r = check(text);
     REQUIRE(r.ok());
     CompiledReward jit = compile_reward(*r.checked);
@@ -115,7 +123,7 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
     for (int i = 0; i < n; ++i) {
       std::vector<double> slots(19, 0.0);
       double x = u(rng);
-      slots[6] = std::string(f) == "log" ? std::fabs(x) * std::pow(10.0, x / 20.0) : x / 10.0;
+      slots[6] = c.positive ? std::fabs(x) * std::pow(10.0, x / 20.0) : x / 10.0;
       envs.push_back(slots);
     }
     std::vector<double> in = soa(envs, 19, n), out(2 * n);
@@ -126,8 +134,13 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
       jit.evaluate(envs[i].data(), one.data());
       worst = std::max(worst, ulp_distance(one[1], out[n + i]));
     }
-    CAPTURE(f);
+    std::string call = c.call;
+    CAPTURE(call);
+    MESSAGE(call << ": worst " << worst << " ulp");
     CHECK(worst <= 4);
+    // ... and the batch entry did call a vector function (where libmvec has
+    // one; sigmoid and softplus go through exp and log1p).
+    CHECK(emit_llvm_ir(*r.checked).find("@_ZGV") != std::string::npos);
   }
 }
 
