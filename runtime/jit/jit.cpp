@@ -133,11 +133,14 @@ llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector
   return tlii;
 }
 
-// The step module is straight-line code: the vectorisers would only cost
-// compile time there; the batch module's loop over environments is what
-// they are for.
+// O0 runs no passes at all: the body stays a function of its own that the
+// entry calls (inlining it would cost a quick check more compile time than
+// the call costs it at run time). At O2 the step module is straight-line
+// code: the vectorisers would only cost compile time there; the batch
+// module's loop over environments is what they are for.
 void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry entry,
               bool vector_math) {
+  if (level == OptLevel::O0) return;
   bool vectorise = entry == Entry::Batch && level == OptLevel::O2;
   llvm::PipelineTuningOptions pto;
   pto.LoopVectorization = vectorise;
@@ -154,9 +157,7 @@ void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry en
   pb.registerFunctionAnalyses(fam);
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
-  llvm::ModulePassManager mpm = level == OptLevel::O0
-                                    ? pb.buildO0DefaultPipeline(llvm::OptimizationLevel::O0)
-                                    : pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+  llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
   mpm.run(m, mam);
 }
 
