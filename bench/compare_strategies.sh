@@ -50,6 +50,9 @@ for env in $envs; do
     dir="$out/expert/$env-$seed"
     mkdir -p "$dir"
     steps=$(python3 -c "import tomllib,sys; print(tomllib.load(open('$preset','rb'))['training']['steps'])")
+    for s in ${REVOLVEC_SET:-}; do  # an override of the budget applies to the expert too
+      case "$s" in training.steps=*) steps="${s#training.steps=}" ;; esac
+    done
     expert_cmd=$(echo "$trainer" | sed "s|{revolvec}|$revolvec|")
     $expert_cmd "envs/$env/expert.rv" --env "$env" --steps "$steps" --seed "$seed" --out "$dir" --threads 1 \
       >"$dir/train.log" 2>&1 || echo "compare: the expert training failed ($dir/train.log)" >&2
