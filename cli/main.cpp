@@ -32,8 +32,9 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--schema", check.schema, "Check against a schema file (TOML) of your own");
   check_cmd->add_option("--format", check.format, "Diagnostics as text or json")
       ->check(CLI::IsMember({"text", "json"}));
-  check_cmd->add_option("--dump", check.dump, "Print an intermediate form: tokens, syntax, checked")
-      ->check(CLI::IsMember({"tokens", "syntax", "checked"}));
+  check_cmd->add_option("--dump", check.dump, "Print an intermediate form: tokens, syntax, checked (repeatable)")
+      ->check(CLI::IsMember({"tokens", "syntax", "checked"}))
+      ->allow_extra_args(false);
   check_cmd->add_flag("--werror", check.werror, "Treat warnings as errors");
   check_cmd->add_flag("-q,--quiet", check.quiet, "Print nothing for clean programs");
   add_color_option(check_cmd, check.color);
@@ -87,7 +88,9 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--seed", train.seed, "Seed of everything random in the run");
   train_cmd->add_option("--threads", train.threads, "LibTorch threads");
   train_cmd->add_option("--config", train.config, "TOML file of training settings");
-  train_cmd->add_option("--set", train.set, "Override a setting: key=value (e.g. sac.batch_size=64)");
+  // One value per --set, so `--set a=b reward.rv` leaves the file to the positional.
+  train_cmd->add_option("--set", train.set, "Override a setting: key=value (e.g. sac.batch_size=64; repeatable)")
+      ->allow_extra_args(false);
 
   std::optional<std::string> code;
   CLI::App* explain_cmd = app.add_subcommand("explain", "Explain a diagnostic code (or list them)");
@@ -126,7 +129,8 @@ int main(int argc, char** argv) {
   rv::cli::EvolveArgs evolve;
   CLI::App* evolve_cmd = app.add_subcommand("evolve", "Evolve reward programs (a run configuration, or --resume RUN)");
   evolve_cmd->add_option("config", evolve.config, "Run configuration (TOML)");
-  evolve_cmd->add_option("--set", evolve.set, "Override a setting: section.key=value (repeatable)");
+  evolve_cmd->add_option("--set", evolve.set, "Override a setting: section.key=value (repeatable)")
+      ->allow_extra_args(false);
   evolve_cmd->add_option("--resume", evolve.resume, "Continue the run in this directory");
   evolve_cmd->add_option("--run-dir", evolve.run_dir, "Create the run here instead of run.directory/run.name");
   evolve_cmd->add_flag("--plain", evolve.plain, "Print progress lines instead of redrawing on a terminal");

@@ -38,6 +38,11 @@ expect 2 "check a missing file" -- "$rv" check "$tmp/nope.rv"
 expect 2 "check a directory" -- "$rv" check "$tmp"
 expect 2 "unknown option" -- "$rv" check --frobnicate x.rv
 expect 2 "no subcommand" -- "$rv"
+# Repeatable options take one value each, so a file after them stays positional.
+expect 0 "check --dump before the file" -- "$rv" check --dump tokens "$ex/box13_revolve_driving.rv"
+expect 0 "train --set before the file" -- "$rv" train --set sac.hidden=[8] --set sac.learning_starts=20 \
+  envs/pendulum/expert.rv --steps 60 --out "$tmp/train_set"
+contains out "fitness" "train with --set before the file ran"
 expect 2 "unknown --env" -- "$rv" check --env nowhere "$ex/box13_revolve_driving.rv"
 expect 1 "--env overrides the program's environment" -- "$rv" check --env humanoid "$ex/box13_revolve_driving.rv"
 expect 0 "--schema with a user schema" -- "$rv" check --schema tests/golden/schemas/mysim.toml tests/golden/pass/custom_schema.rv
