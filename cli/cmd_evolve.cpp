@@ -1,5 +1,5 @@
-// `revolvec evolve CONFIG.toml [--set key=value ...] [--run-dir DIR]` and
-// `revolvec evolve --resume RUN [--set ...]`: creates or reopens a run
+// `revolvec evolve CONFIG.toml [--set key=value ...] [--run-dir DIR] [--dry-run]`
+// and `revolvec evolve --resume RUN [--set ...]`: creates or reopens a run
 // directory, builds the operator, executor and feedback the configuration
 // names, and runs the evolution loop with a live view. Exit codes: 0 the run
 // finished (or reached its fitness threshold), 2 a configuration, usage or
@@ -51,10 +51,17 @@ void validate(const RunConfig& c) {
   if (c.op == OperatorKind::Llm) api_key_from_env(c.llm);
 }
 
+// Absolute: trainings may run elsewhere (a Slurm task starts in RUN/slurm).
+std::string absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
+
+std::string run_root(const EvolveArgs& args, const RunConfig& c) {
+  return absolute(args.run_dir ? *args.run_dir : (fs::path(c.run.directory) / c.run.name).string());
+}
+
 // Opens or creates the run; returns its configuration.
 RunConfig prepare_run(const EvolveArgs& args, std::unique_ptr<RunDir>& dir, std::optional<RunDb>& db) {
   if (args.resume) {
-    dir = std::make_unique<RunDir>(*args.resume);
+    dir = std::make_unique<RunDir>(absolute(*args.resume));
     dir->lock();
     db.emplace(RunDb::open(dir->db_path()));
     RunConfig c = parse_config(db->meta("config"), dir->config_path(), args.set);
@@ -69,7 +76,7 @@ RunConfig prepare_run(const EvolveArgs& args, std::unique_ptr<RunDir>& dir, std:
   }
   RunConfig c = load_config(*args.config, args.set);
   validate(c);
-  std::string root = args.run_dir ? *args.run_dir : (fs::path(c.run.directory) / c.run.name).string();
+  std::string root = run_root(args, c);
   dir = std::make_unique<RunDir>(root);
   if (fs::exists(dir->db_path())) {
     throw std::runtime_error(fmt::format("the run {} exists already: resume it with `revolvec evolve --resume {}` "
@@ -99,6 +106,37 @@ void print_summary(RunDb& db, const RunDir& dir, LoopEnd end) {
   }
 }
 
+// The executor's own checks (the Slurm probe); a failure names the fix and
+// how to go on with the run, which exists by now.
+void prepare_executor(Executor& exec, const std::string& root) {
+  try {
+    if (std::string note = exec.prepare(); !note.empty()) fmt::print("{}\n", note);
+    std::fflush(stdout);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}\n(the run is kept: after the fix, `revolvec evolve --resume {}`, with "
+                                         "--set executor.KEY=VALUE if a setting must change)", e.what(), root));
+  }
+}
+
+// --dry-run: the first generation's trainings as the executor would start
+// them (individuals 1..K, each proposal assumed to check on its first try).
+int dry_run(const EvolveArgs& args) {
+  RunConfig c = load_config(*args.config, args.set);
+  validate(c);
+  RunDir dir(run_root(args, c));
+  std::vector<TrainingJob> jobs;
+  for (int slot = 0; slot < c.run.individuals; ++slot) {
+    Individual ind;
+    ind.id = slot + 1;
+    ind.slot = slot;
+    jobs.push_back(training_job(c, dir, self_path(), ind, 1));
+  }
+  std::unique_ptr<Executor> exec = make_executor(c, dir.root(), self_path());
+  fmt::print("# revolvec evolve --dry-run: generation 0 of run {} ({} executor); nothing was created or submitted\n{}",
+             dir.root(), exec->name(), exec->dry_run(jobs));
+  return 0;
+}
+
 }  // namespace
 
 int run_evolve(const EvolveArgs& args) {
@@ -106,13 +144,25 @@ int run_evolve(const EvolveArgs& args) {
     std::cerr << "revolvec evolve: give a configuration file, or --resume RUN\n";
     return 2;
   }
+  if (args.dry_run) {
+    if (args.resume) {
+      std::cerr << "revolvec evolve: --dry-run previews a new run: give its configuration file, not --resume\n";
+      return 2;
+    }
+    try {
+      return dry_run(args);
+    } catch (const std::exception& e) {
+      std::cerr << "revolvec evolve: " << e.what() << "\n";
+      return 2;
+    }
+  }
   std::unique_ptr<RunDir> dir;
   std::optional<RunDb> db;
   try {
     RunConfig c = prepare_run(args, dir, db);
     validate(c);
     std::unique_ptr<Operator> op = make_operator(c, *db);
-    std::unique_ptr<Executor> exec = make_executor(c.training);
+    std::unique_ptr<Executor> exec = make_executor(c, dir->root(), self_path());
     std::unique_ptr<FeedbackProvider> feedback = make_feedback(c, dir->root());
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -122,6 +172,7 @@ int run_evolve(const EvolveArgs& args) {
                strategy_name(c.run.strategy), c.run.env, operator_name(c.op), feedback_name(c.feedback.mode),
                c.run.generations, c.run.individuals);
     std::fflush(stdout);
+    prepare_executor(*exec, dir->root());
     EvolutionLoop loop(c, *dir, *db, *op, *exec, *feedback, hooks);
     LoopEnd end = loop.run();
     view.update(loop.progress(), true);

@@ -17,6 +17,7 @@ struct EvolveArgs {
   std::optional<std::string> run_dir;  // --run-dir DIR instead of run.directory/run.name
   bool plain = false;                  // --plain: periodic lines even on a terminal
   double interval = 5;                 // seconds between plain progress lines
+  bool dry_run = false;                // --dry-run: print what the first generation would submit
 };
 int run_evolve(const EvolveArgs& args);
 

@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
   evolve_cmd->add_option("--run-dir", evolve.run_dir, "Create the run here instead of run.directory/run.name");
   evolve_cmd->add_flag("--plain", evolve.plain, "Print progress lines instead of redrawing on a terminal");
   evolve_cmd->add_option("--interval", evolve.interval, "Seconds between progress lines")->check(CLI::PositiveNumber);
+  evolve_cmd->add_flag("--dry-run", evolve.dry_run,
+                       "Print what the first generation would submit (the sbatch script for executor.kind = slurm); "
+                       "create nothing");
 
   rv::cli::RunsArgs runs;
   CLI::App* runs_cmd = app.add_subcommand("runs", "Inspect evolution runs: list, show, best, lineage, close-round");

@@ -18,7 +18,13 @@ add_library(rv_evolution STATIC
   run/run_dir.cpp
   run/evolution_loop.cpp
   run/live_view.cpp
+  execute/executor.cpp
   execute/local_executor.cpp
+  execute/subprocess.cpp
+  execute/slurm_state.cpp
+  execute/slurm_script.cpp
+  execute/slurm_probe.cpp
+  execute/slurm_executor.cpp
   execute/training_result.cpp
   algorithm/sampling.cpp
   algorithm/population.cpp

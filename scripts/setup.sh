@@ -30,6 +30,9 @@ packages=(
   doctest-dev libcpp-httplib-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
+  # distributed execution: a Slurm cluster (the slurm executor's tests bring
+  # up a private single-node one: munge, slurmctld and slurmd started directly)
+  slurmctld slurmd slurm-client munge
   # benchmark baselines (/usr/bin/python3 with Debian's numpy and torch)
   python3-numpy python3-torch
 )

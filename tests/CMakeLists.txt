@@ -84,10 +84,12 @@ add_executable(rv_evolution_tests
   evolution/offline_test.cpp
   evolution/llm_test.cpp
   evolution/run_test.cpp
-  evolution/kill_test.cpp)
+  evolution/kill_test.cpp
+  evolution/slurm_test.cpp)
 target_link_libraries(rv_evolution_tests PRIVATE rv_evolution PkgConfig::HTTPLIB doctest::doctest)
 target_compile_definitions(rv_evolution_tests PRIVATE
   REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/evolution_tmp")
 add_dependencies(rv_evolution_tests revolvec rv_fake_trainer)
 revolvec_warnings(rv_evolution_tests)

@@ -5,11 +5,10 @@
 // a hang or a NaN in one fails that individual and not the run.
 //
 // The local executor (local_executor.h) runs up to `slots` at once on this
-// machine. A cluster executor (issue 8: Slurm) implements the same
-// interface: `submit` may send the whole batch as one job array, the
-// returned handles are stored in the run database, and `reattach` lets a
-// resumed loop pick up jobs still queued or running instead of submitting
-// them twice.
+// machine. The Slurm executor (slurm_executor.h) sends each batch as one
+// job array; its handles are stored in the run database, and `reattach`
+// lets a resumed loop pick up jobs still queued or running instead of
+// submitting them twice.
 #pragma once
 
 #include <chrono>
@@ -52,6 +51,13 @@ class Executor {
   virtual ~Executor() = default;
   virtual std::string name() const = 0;
 
+  // Checks, before the first generation, that trainings can run (the Slurm
+  // executor submits a probe job). Throws with what is wrong; returns a line
+  // for the user ("" when there is nothing to say).
+  virtual std::string prepare() { return ""; }
+  // What `submit(jobs)` would start, for `revolvec evolve --dry-run`.
+  virtual std::string dry_run(std::span<const TrainingJob> jobs) const = 0;
+
   // Starts (or queues) the jobs. Returns one handle per job, in order, to be
   // stored with the individual ("" when there is nothing to reattach to).
   virtual std::vector<std::string> submit(std::span<const TrainingJob> jobs) = 0;
@@ -68,8 +74,10 @@ class Executor {
   virtual void cancel_all() = 0;
 };
 
-// The executor the configuration names ("local").
-std::unique_ptr<Executor> make_executor(const TrainingSection& training);
+// The executor `config.executor.kind` names, for the run in `run_dir`;
+// `revolvec` is the binary the trainings run.
+std::unique_ptr<Executor> make_executor(const RunConfig& config, const std::string& run_dir,
+                                        const std::string& revolvec);
 
 // "{revolvec}", "{program}", "{env}", "{steps}", "{seed}", "{out}",
 // "{threads}", "{individual}" in each argument of `command` replaced.

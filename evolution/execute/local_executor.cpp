@@ -42,33 +42,15 @@ std::string describe_status(int status) {
 
 }  // namespace
 
-std::vector<std::string> render_command(const std::vector<std::string>& command,
-                                        const CommandValues& v) {
-  const std::pair<std::string_view, std::string> subst[] = {
-      {"{revolvec}", v.revolvec}, {"{program}", v.program}, {"{env}", v.env},
-      {"{steps}", std::to_string(v.steps)}, {"{seed}", std::to_string(v.seed)},
-      {"{out}", v.out}, {"{threads}", std::to_string(v.threads)},
-      {"{individual}", std::to_string(v.individual)}};
-  std::vector<std::string> out;
-  for (std::string arg : command) {
-    for (const auto& [key, value] : subst) {
-      for (std::size_t at = arg.find(key); at != std::string::npos; at = arg.find(key, at + value.size())) {
-        arg.replace(at, key.size(), value);
-      }
-    }
-    out.push_back(std::move(arg));
-  }
-  return out;
-}
-
-std::unique_ptr<Executor> make_executor(const TrainingSection& training) {
-  if (training.executor == "local") return std::make_unique<LocalExecutor>(training.slots);
-  throw std::invalid_argument(fmt::format("unknown executor `{}`", training.executor));
-}
-
 LocalExecutor::LocalExecutor(int slots) : slots_(slots < 1 ? 1 : slots) {}
 
 LocalExecutor::~LocalExecutor() { cancel_all(); }
+
+std::string LocalExecutor::dry_run(std::span<const TrainingJob> jobs) const {
+  std::string out = fmt::format("# {} training(s) on this machine, {} at a time:\n", jobs.size(), slots_);
+  for (const TrainingJob& j : jobs) out += fmt::format("{} >{} 2>&1\n", fmt::join(j.argv, " "), j.log_path);
+  return out;
+}
 
 std::vector<std::string> LocalExecutor::submit(std::span<const TrainingJob> jobs) {
   std::vector<std::string> handles;

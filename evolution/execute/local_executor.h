@@ -23,6 +23,7 @@ class LocalExecutor : public Executor {
   ~LocalExecutor() override;
 
   std::string name() const override { return "local"; }
+  std::string dry_run(std::span<const TrainingJob> jobs) const override;
   std::vector<std::string> submit(std::span<const TrainingJob> jobs) override;
   bool reattach(const TrainingJob& job, const std::string& handle) override;
   std::vector<JobEnd> poll(std::chrono::milliseconds wait) override;

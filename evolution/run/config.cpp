@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -88,20 +89,29 @@ class TableReader {
     out = std::move(v);
   }
 
-  void strings(std::string_view key, std::vector<std::string>& out) {
+  void strings(std::string_view key, std::vector<std::string>& out, bool allow_empty = false) {
     const toml::node* n = get(key);
     if (!n) return;
     const toml::array* a = n->as_array();
     std::vector<std::string> v;
-    bool ok = a && !a->empty();
+    bool ok = a && (allow_empty || !a->empty());
     if (a) {
       for (const toml::node& e : *a) {
         if (!e.is_string()) ok = false;
         else v.push_back(*e.value<std::string>());
       }
     }
-    if (!ok) return error(*n, key, "must be a non-empty array of strings");
+    if (!ok) return error(*n, key, allow_empty ? "must be an array of strings" : "must be a non-empty array of strings");
     out = std::move(v);
+  }
+
+  // A string that must match `pattern` (`what` says what it should look like).
+  void matching(std::string_view key, std::string& out, const std::regex& pattern, std::string_view what) {
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    string(key, out, true);
+    if (n && n->is_string() && !out.empty() && !std::regex_match(out, pattern)) {
+      error(*n, key, fmt::format("must be {}, got `{}`", what, out));
+    }
   }
 
   template <class E>
@@ -194,14 +204,42 @@ void read_llm(TableReader& r, LlmSection& s) {
   r.integer("repair_rounds", s.repair_rounds, 0, 20);
 }
 
-void read_training(TableReader& r, TrainingSection& s) {
-  r.choice("executor", s.executor, {{"local", std::string("local")}});
+void read_training(TableReader& r, TrainingSection& s, std::string& legacy_executor) {
+  // `training.executor` named the executor before [executor] existed; run
+  // directories made then still say it.
+  r.choice("executor", legacy_executor, {{"local", std::string("local")}, {"slurm", std::string("slurm")}});
   r.strings("command", s.command);
   r.integer("steps", s.steps, 1, INT64_MAX);
   r.integer("slots", s.slots, 1, 4096);
   r.integer("threads", s.threads, 1, 4096);
   r.number("timeout_seconds", s.timeout_seconds, 0.01, 1e9);
   r.integer("retries", s.retries, 0, 100);
+}
+
+void read_executor(TableReader& r, ExecutorSection& s) {
+  static const std::regex time(R"(UNLIMITED|INFINITE|(\d+-)?\d+(:\d+){0,2})");
+  static const std::regex memory(R"(\d+[KMGT]?)");
+  r.choice("kind", s.kind, {{"local", std::string("local")}, {"slurm", std::string("slurm")}});
+  r.string("partition", s.partition, true);
+  r.string("account", s.account, true);
+  r.matching("time_limit", s.time_limit, time, "a Slurm time such as \"90\", \"4:00:00\" or \"1-12:00:00\"");
+  r.integer("cpus_per_task", s.cpus_per_task, 0, 4096);
+  r.matching("memory_per_task", s.memory_per_task, memory, "a Slurm size such as \"4G\" or \"500M\"");
+  r.strings("sbatch_options", s.sbatch_options, true);
+  r.integer("resubmissions", s.resubmissions, 0, 100);
+  r.number("poll_seconds", s.poll_seconds, 0.01, 3600);
+  r.boolean("probe", s.probe);
+  r.number("probe_timeout_seconds", s.probe_timeout_seconds, 0, 86400);
+}
+
+std::vector<std::string> option_errors(const ExecutorSection& s) {
+  std::vector<std::string> errors;
+  for (const std::string& o : s.sbatch_options) {
+    if (o.empty() || o[0] != '-' || o.find_first_of("\n\r") != std::string::npos) {
+      errors.push_back(fmt::format("`executor.sbatch_options`: `{}` is not an sbatch option (write \"--qos=long\")", o));
+    }
+  }
+  return errors;
 }
 
 void read_feedback(TableReader& r, FeedbackSection& s) {
@@ -251,10 +289,10 @@ RunConfig read_config(const toml::table& root) {
   RunConfig c;
   for (const auto& [key, node] : root) {
     static const std::set<std::string, std::less<>> known{"run", "offline", "operator", "llm",
-                                                          "training", "feedback"};
+                                                          "training", "executor", "feedback"};
     if (!known.contains(key.str())) {
       errors.push_back(fmt::format("{}: unknown table `{}` (known: run, operator, offline, llm, "
-                                   "training, feedback)", where(node), key.str()));
+                                   "training, executor, feedback)", where(node), key.str()));
     }
   }
   TableReader run(section(root, "run", errors), "run", errors);
@@ -267,10 +305,15 @@ RunConfig read_config(const toml::table& root) {
   TableReader llm(section(root, "llm", errors), "llm", errors);
   read_llm(llm, c.llm);
   TableReader training(section(root, "training", errors), "training", errors);
-  read_training(training, c.training);
+  std::string legacy_executor;
+  read_training(training, c.training, legacy_executor);
+  if (!legacy_executor.empty()) c.executor.kind = legacy_executor;
+  TableReader executor(section(root, "executor", errors), "executor", errors);
+  read_executor(executor, c.executor);
+  for (std::string& e : option_errors(c.executor)) errors.push_back(std::move(e));
   TableReader feedback(section(root, "feedback", errors), "feedback", errors);
   read_feedback(feedback, c.feedback);
-  for (TableReader* r : {&run, &op, &offline, &llm, &training, &feedback}) r->finish();
+  for (TableReader* r : {&run, &op, &offline, &llm, &training, &executor, &feedback}) r->finish();
   if (!errors.empty()) throw ConfigError(fmt::format("{}", fmt::join(errors, "\n")));
   return c;
 }
@@ -328,9 +371,17 @@ std::string config_to_toml(const RunConfig& c) {
   const TrainingSection& t = c.training;
   toml::array command;
   for (const std::string& s : t.command) command.push_back(s);
-  root.insert("training", toml::table{{"executor", t.executor}, {"command", command},
+  root.insert("training", toml::table{{"command", command},
                                       {"steps", t.steps}, {"slots", t.slots}, {"threads", t.threads},
                                       {"timeout_seconds", t.timeout_seconds}, {"retries", t.retries}});
+  const ExecutorSection& e = c.executor;
+  toml::array options;
+  for (const std::string& o : e.sbatch_options) options.push_back(o);
+  root.insert("executor", toml::table{{"kind", e.kind}, {"partition", e.partition}, {"account", e.account},
+                                      {"time_limit", e.time_limit}, {"cpus_per_task", e.cpus_per_task},
+                                      {"memory_per_task", e.memory_per_task}, {"sbatch_options", options},
+                                      {"resubmissions", e.resubmissions}, {"poll_seconds", e.poll_seconds},
+                                      {"probe", e.probe}, {"probe_timeout_seconds", e.probe_timeout_seconds}});
   const FeedbackSection& f = c.feedback;
   root.insert("feedback", toml::table{{"mode", feedback_name(f.mode)}, {"noise", f.noise},
                                       {"comparisons", f.comparisons}, {"poll_seconds", f.poll_seconds},

@@ -73,7 +73,6 @@ struct LlmSection {
 };
 
 struct TrainingSection {
-  std::string executor = "local";       // local (issue 8 adds slurm)
   std::vector<std::string> command = {"{revolvec}", "train", "{program}", "--env", "{env}",
                                       "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}",
                                       "--threads", "{threads}"};
@@ -82,6 +81,23 @@ struct TrainingSection {
   int threads = 1;                      // threads per training
   double timeout_seconds = 86400;       // a training running longer is killed and failed
   int retries = 0;                      // re-runs of a failed training before the individual fails
+};
+
+// Where trainings run: "local" (child processes of the loop, at most
+// training.slots at once) or "slurm" (one job array per generation on a
+// Slurm cluster; docs/evolution.md, Executors). The other keys are sbatch's.
+struct ExecutorSection {
+  std::string kind = "local";           // local | slurm
+  std::string partition;                // sbatch --partition ("": the cluster's default)
+  std::string account;                  // --account ("": the user's default)
+  std::string time_limit;               // --time in Slurm's format ("": training.timeout_seconds, in minutes)
+  int cpus_per_task = 0;                // --cpus-per-task (0: training.threads)
+  std::string memory_per_task;          // --mem, e.g. "4G" ("": the cluster's default)
+  std::vector<std::string> sbatch_options;  // more sbatch options, e.g. ["--qos=long", "--gres=gpu:1"]
+  int resubmissions = 2;                // a task the cluster lost (node failure, vanished) is resubmitted this often
+  double poll_seconds = 10;             // how often squeue is asked
+  bool probe = true;                    // at start, a tiny job checks a node can write the run directory
+  double probe_timeout_seconds = 300;   // how long the loop waits for the probe before going on without it
 };
 
 struct FeedbackSection {
@@ -98,6 +114,7 @@ struct RunConfig {
   OperatorKind op = OperatorKind::Offline;  // [operator] kind
   LlmSection llm;
   TrainingSection training;
+  ExecutorSection executor;
   FeedbackSection feedback;
 };
 

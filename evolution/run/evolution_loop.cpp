@@ -78,6 +78,7 @@ void EvolutionLoop::recover() {
     TrainingJob job;
     job.individual = ind.id;
     job.out_dir = ind.train_dir;
+    job.log_path = (fs::path(ind.train_dir) / "train.log").string();
     if (exec_.reattach(job, ind.executor_handle)) continue;
     ind.status = Status::Proposed;
     db_.update(ind);
@@ -193,19 +194,24 @@ void EvolutionLoop::write_transcript(const Individual& ind) {
   write_file_atomic((fs::path(dir_.individual_dir(ind.id)) / "llm.json").string(), calls.dump(2) + "\n");
 }
 
+TrainingJob training_job(const RunConfig& c, const RunDir& dir, const std::string& revolvec,
+                         const Individual& ind, int attempt) {
+  std::string out = dir.training_dir(ind.id, attempt);
+  CommandValues v{revolvec, dir.program_path(ind.id), c.run.env, out, c.training.steps, ind.id,
+                  training_seed(c.run.seed, ind.generation, ind.slot), c.training.threads};
+  return {ind.id, render_command(c.training.command, v), out, (fs::path(out) / "train.log").string(),
+          c.training.timeout_seconds};
+}
+
 TrainingJob EvolutionLoop::job_for(Individual& ind) {
   int attempt = ind.training_attempts + 1;
-  std::string out = dir_.training_dir(ind.id, attempt);
+  TrainingJob job = training_job(c_, dir_, hooks_.revolvec_path, ind, attempt);
+  const std::string& out = job.out_dir;
   std::error_code ec;
   fs::remove_all(out, ec);
   fs::create_directories(out, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", out, ec.message()));
   write_file_atomic(dir_.program_path(ind.id), ind.program);
-  CommandValues v{hooks_.revolvec_path, dir_.program_path(ind.id), c_.run.env, out,
-                  c_.training.steps, ind.id, training_seed(c_.run.seed, ind.generation, ind.slot),
-                  c_.training.threads};
-  TrainingJob job{ind.id, render_command(c_.training.command, v), out,
-                  (fs::path(out) / "train.log").string(), c_.training.timeout_seconds};
   ind.status = Status::Training;
   ind.training_attempts = attempt;
   ind.train_dir = out;

@@ -91,4 +91,9 @@ class EvolutionLoop {
 // The training seed of an individual (the same on every retry and resume).
 uint64_t training_seed(uint64_t run_seed, int generation, int slot);
 
+// The training of `ind`'s attempt `attempt` (1-based): the rendered
+// command, its directory and log. Creates nothing.
+TrainingJob training_job(const RunConfig& config, const RunDir& dir, const std::string& revolvec,
+                         const Individual& ind, int attempt);
+
 }  // namespace rv::evo

@@ -25,6 +25,17 @@ expect 2 'run.env .nowhere. is not an environment' -- "$rv" evolve examples/pres
 expect 2 'needs an API key in \$REVOLVEC_TEST_NO_KEY' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/y" \
   --set operator.kind=llm --set llm.api_key_env=REVOLVEC_TEST_NO_KEY
 
+# --dry-run prints what generation 0 would submit and creates nothing.
+expect 0 '#SBATCH --array=0-2' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run \
+  --set executor.kind=slurm --set run.individuals=3 --set executor.partition=gpu
+expect 0 '#SBATCH --partition=gpu' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run \
+  --set executor.kind=slurm --set executor.partition=gpu
+expect 0 "individuals/6/train-1/train.log" -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run
+expect 2 '--dry-run previews a new run' -- "$rv" evolve --resume "$tmp/dry" --dry-run
+expect 2 'executor.time_limit. must be a Slurm time' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" \
+  --dry-run --set executor.time_limit=soon
+[ ! -e "$tmp/dry" ] || { echo "FAIL: --dry-run created the run directory"; fails=$((fails + 1)); }
+
 run="$tmp/run"
 expect 0 'evolve: best individual' -- "$rv" evolve examples/presets/quick.toml --run-dir "$run" --plain \
   --set run.generations=2 --set run.individuals=3 --set "$command"

@@ -49,7 +49,7 @@ LoopEnd evolve(const RunConfig& c, const std::string& dir_path, const std::atomi
   dir.lock();
   RunDb db = fs::exists(dir.db_path()) ? RunDb::open(dir.db_path()) : RunDb::create(dir.db_path(), config_to_toml(c));
   auto op = make_operator(c, db);
-  auto exec = make_executor(c.training);
+  auto exec = make_executor(c, dir.root(), REVOLVEC_BINARY);
   auto feedback = make_feedback(c, dir.root());
   LoopHooks hooks{REVOLVEC_BINARY, nullptr, stop};
   EvolutionLoop loop(c, dir, db, *op, *exec, *feedback, hooks);
