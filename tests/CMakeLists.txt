@@ -97,3 +97,14 @@ add_test(NAME evolution COMMAND rv_evolution_tests)
 add_test(NAME evolve_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/evolution/evolve_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/evolve_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The slurm executor on a private single-node Slurm cluster (tests/slurm/:
+# munged, slurmctld and slurmd started under a temporary folder, torn down
+# also on failure). Skipped (77) without the Slurm packages or root.
+foreach(slurm_case evolve failures timeout resume)
+  add_test(NAME slurm_${slurm_case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh" ${slurm_case} $<TARGET_FILE:revolvec>
+                   $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/slurm_${slurm_case}_tmp"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(slurm_${slurm_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 900)
+endforeach()

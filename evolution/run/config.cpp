@@ -105,9 +105,16 @@ class TableReader {
     out = std::move(v);
   }
 
-  // A string that must match `pattern` (`what` says what it should look like).
+  // A string that must match `pattern` (`what` says what it should look
+  // like); a non-negative integer is taken as its decimal string (Slurm's
+  // minutes, megabytes).
   void matching(std::string_view key, std::string& out, const std::regex& pattern, std::string_view what) {
     const toml::node* n = table_ ? table_->get(key) : nullptr;
+    if (n && n->is_integer() && *n->value<int64_t>() >= 0) {
+      get(key);
+      out = std::to_string(*n->value<int64_t>());
+      return;
+    }
     string(key, out, true);
     if (n && n->is_string() && !out.empty() && !std::regex_match(out, pattern)) {
       error(*n, key, fmt::format("must be {}, got `{}`", what, out));

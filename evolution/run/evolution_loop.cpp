@@ -79,7 +79,12 @@ void EvolutionLoop::recover() {
     job.individual = ind.id;
     job.out_dir = ind.train_dir;
     job.log_path = (fs::path(ind.train_dir) / "train.log").string();
-    if (exec_.reattach(job, ind.executor_handle)) continue;
+    if (exec_.reattach(job, ind.executor_handle)) {
+      db_.log(ind.generation, ind.id, "reattached",
+              fmt::format("training attempt {} is still known to the {} executor ({})", ind.training_attempts,
+                          exec_.name(), ind.executor_handle.empty() ? "found by its directory" : ind.executor_handle));
+      continue;
+    }
     ind.status = Status::Proposed;
     db_.update(ind);
     db_.log(ind.generation, ind.id, "resume",

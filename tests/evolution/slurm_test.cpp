@@ -228,6 +228,8 @@ TEST_CASE("config: the [executor] table") {
   CHECK(config_to_toml(back) == config_to_toml(c));
   CHECK(parse_config("[training]\nexecutor = \"slurm\"\n", "old.toml").executor.kind == "slurm");  // before [executor]
   CHECK(parse_config("", "empty.toml").executor.kind == "local");
+  CHECK(parse_config("", "s.toml", {"executor.time_limit=90"}).executor.time_limit == "90");  // minutes
+  CHECK(parse_config("[executor]\nmemory_per_task = 4096\n", "m.toml").executor.memory_per_task == "4096");
   CHECK_THROWS_WITH_AS(parse_config("[executor]\nkind = \"pbs\"\n", "k.toml"),
                        doctest::Contains("`executor.kind` must be one of local, slurm"), ConfigError);
   CHECK_THROWS_WITH_AS(parse_config("[executor]\ntime_limit = \"two hours\"\n", "t.toml"),
