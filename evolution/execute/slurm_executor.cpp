@@ -59,6 +59,14 @@ std::string job_name_of(const std::string& dir) {
   return name;
 }
 
+// Whether the batch script ran far enough to log its first line.
+bool script_started(const std::string& log) {
+  std::ifstream in(log);
+  std::string first;
+  std::getline(in, first);
+  return first.rfind("revolvec: individual", 0) == 0;
+}
+
 std::string sanitize(std::string s) {
   for (char& c : s) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
@@ -240,7 +248,8 @@ void SlurmExecutor::refresh(std::vector<JobEnd>& ended) {
     auto it = by_task.find({t.array_job, t.index});
     std::optional<SlurmTaskState> state;
     if (it != by_task.end()) state = it->second;
-    return settle(t, judge(state, state ? std::nullopt : read_exit_file(t.job.out_dir)), ended, lost);
+    std::optional<int> exit_file = state ? std::nullopt : read_exit_file(t.job.out_dir);
+    return settle(t, judge(state, exit_file, script_started(t.job.log_path)), ended, lost);
   });
   if (!lost.empty()) resubmit(std::move(lost), ended);
 }
@@ -263,6 +272,15 @@ void SlurmExecutor::resubmit(std::vector<Task> lost, std::vector<JobEnd>& ended)
   }
 }
 
+void SlurmExecutor::collect_exit_files(std::vector<JobEnd>& ended) {
+  std::vector<Task> lost;  // stays empty: an exit file is an end
+  std::erase_if(tasks_, [&](Task& t) {
+    std::optional<int> code = read_exit_file(t.job.out_dir);
+    if (!code) return false;
+    return settle(t, {TaskPhase::Ended, EndKind::Exited, *code, fmt::format("exit status {}", *code)}, ended, lost);
+  });
+}
+
 std::vector<JobEnd> SlurmExecutor::poll(std::chrono::milliseconds wait) {
   std::vector<JobEnd> ended;
   auto deadline = Clock::now() + wait;
@@ -271,9 +289,12 @@ std::vector<JobEnd> SlurmExecutor::poll(std::chrono::milliseconds wait) {
       refresh(ended);
       next_query_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(s_.executor.poll_seconds));
+    } else if (!tasks_.empty() && Clock::now() >= next_look_) {
+      collect_exit_files(ended);
+      next_look_ = Clock::now() + kExitFileInterval;
     }
     if (!ended.empty() || tasks_.empty() || Clock::now() >= deadline) break;
-    std::this_thread::sleep_until(std::min(deadline, next_query_));
+    std::this_thread::sleep_until(std::min({deadline, next_query_, next_look_}));
   }
   return ended;
 }

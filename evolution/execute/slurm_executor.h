@@ -43,6 +43,7 @@ struct SlurmSettings {
 class SlurmExecutor : public Executor {
  public:
   static constexpr double kResultGraceSeconds = 30;
+  static constexpr std::chrono::milliseconds kExitFileInterval{250};
 
   explicit SlurmExecutor(SlurmSettings settings);
 
@@ -74,6 +75,7 @@ class SlurmExecutor : public Executor {
   std::vector<std::string> start_array(std::vector<TrainingJob> jobs, int resubmissions);
   std::optional<std::vector<SlurmTaskState>> query(const std::vector<int64_t>& arrays, const std::string& name = "");
   void refresh(std::vector<JobEnd>& ended);
+  void collect_exit_files(std::vector<JobEnd>& ended);
   bool settle(Task& t, const TaskVerdict& v, std::vector<JobEnd>& ended, std::vector<Task>& lost);
   void resubmit(std::vector<Task> lost, std::vector<JobEnd>& ended);
   JobEnd end_of(const Task& t, const TaskVerdict& v) const;
@@ -81,7 +83,7 @@ class SlurmExecutor : public Executor {
 
   SlurmSettings s_;
   std::vector<Task> tasks_;
-  Clock::time_point next_query_{};
+  Clock::time_point next_query_{}, next_look_{};
   int failed_queries_ = 0;
 };
 

@@ -93,7 +93,7 @@ std::optional<SlurmTaskState> wait_for(int64_t id, double timeout_seconds) {
                      what, node.empty() ? "" : " on node " + node, s.run_dir));
 }
 
-std::string verdict(const SlurmSettings& s, const ProbeFiles& f, const SlurmTaskState& state) {
+std::string verdict(const SlurmSettings& s, const ProbeFiles& f, const SlurmTaskState& state, double seconds) {
   std::optional<std::string> report = read_text(f.report);
   if (!report) {
     std::string out = read_text(f.output).value_or("");
@@ -110,8 +110,8 @@ std::string verdict(const SlurmSettings& s, const ProbeFiles& f, const SlurmTask
         "the same build at the same path on every node (or share it), then resume", node, s.revolvec, version, sum,
         want_version, want_sum));
   }
-  return fmt::format("slurm: probe job ran on node {}: it writes the run directory and runs this revolvec ({})",
-                     node, version);
+  return fmt::format("slurm: probe job ran on node {} ({:.1f} s from sbatch to its report): it writes the run "
+                     "directory and runs this revolvec ({})", node, seconds, version);
 }
 
 }  // namespace
@@ -121,6 +121,7 @@ std::string run_probe(const SlurmSettings& s, const std::string& work_dir) {
   ProbeFiles f{name, fmt::format("{}/{}.sh", work_dir, name), fmt::format("{}/{}.txt", work_dir, name),
                fmt::format("{}/{}.out", work_dir, name)};
   write_file_atomic(f.script, probe_script(s, f));
+  auto start = std::chrono::steady_clock::now();
   CommandResult r = run_command({"sbatch", "--parsable", f.script}, 120);
   if (!r.ok()) {
     if (!r.started) throw std::runtime_error(fmt::format("cannot submit to Slurm: {}. Install Slurm's client commands "
@@ -135,7 +136,7 @@ std::string run_probe(const SlurmSettings& s, const std::string& work_dir) {
     return fmt::format("slurm: warning: the probe job {} was still queued after {} s (cancelled); going on without "
                        "knowing whether the nodes share the run directory", id, s.executor.probe_timeout_seconds);
   }
-  return verdict(s, f, *state);
+  return verdict(s, f, *state, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace rv::evo

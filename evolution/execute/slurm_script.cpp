@@ -87,7 +87,7 @@ std::string sbatch_script(const SlurmArray& a, const ExecutorSection& e, int thr
       "  exit {}\n"
       "fi\n"
       "echo \"revolvec: individual $individual, Slurm job ${{SLURM_ARRAY_JOB_ID}}_${{SLURM_ARRAY_TASK_ID}}\" \\\n"
-      "  \"on $(hostname)\" >>\"$log\"\n"
+      "  \"on $(hostname), started $(date +%s.%N)\" >>\"$log\"\n"
       "\"${{command[@]}}\" </dev/null >>\"$log\" 2>&1\n"
       "status=$?\n"
       "echo \"$status\" >\"$dir/{}.tmp\" && mv -f \"$dir/{}.tmp\" \"$dir/{}\"\n"

@@ -124,7 +124,7 @@ std::vector<SlurmTaskState> parse_scontrol(std::string_view text) {
   return out;
 }
 
-TaskVerdict judge(const std::optional<SlurmTaskState>& state, std::optional<int> exit_file) {
+TaskVerdict judge(const std::optional<SlurmTaskState>& state, std::optional<int> exit_file, bool started) {
   if (!state) {
     if (exit_file) {
       return {TaskPhase::Ended, EndKind::Exited, *exit_file,
@@ -136,6 +136,12 @@ TaskVerdict judge(const std::optional<SlurmTaskState>& state, std::optional<int>
   const SlurmTaskState& s = *state;
   const std::string& st = s.state;
   if (st == "COMPLETED" || st == "FAILED" || st == "SPECIAL_EXIT") {
+    if (!started && s.reason == "JobLaunchFailure") {
+      return {TaskPhase::Ended, EndKind::NotStarted, s.exit_code,
+              fmt::format("could not be launched{} (Slurm: JobLaunchFailure): its output file and directory, in "
+                          "the run directory, are not there; the run directory must be on a filesystem every node "
+                          "shares, at the same path", on_node(s))};
+    }
     if (s.signal != 0) {
       return {TaskPhase::Ended, EndKind::Signalled, s.signal,
               fmt::format("was killed by signal {}{} (Slurm: {}, {})", s.signal, on_node(s), st, s.reason)};

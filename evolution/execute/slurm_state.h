@@ -64,7 +64,9 @@ struct TaskVerdict {
 
 // `state`: the task's record, or nullopt when no listing has it.
 // `exit_file`: the status the batch script wrote into the task's directory
-// when the training returned (nullopt: no such file).
-TaskVerdict judge(const std::optional<SlurmTaskState>& state, std::optional<int> exit_file);
+// when the training returned (nullopt: no such file). `started`: the
+// script's first line is in the training log (false: it never ran there,
+// e.g. a node that cannot see the run directory fails the launch).
+TaskVerdict judge(const std::optional<SlurmTaskState>& state, std::optional<int> exit_file, bool started = true);
 
 }  // namespace rv::evo

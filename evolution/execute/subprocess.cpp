@@ -69,15 +69,21 @@ std::string CommandResult::describe() const {
 
 CommandResult run_command(const std::vector<std::string>& argv, double timeout_seconds) {
   CommandResult r;
-  int out[2], err[2], report[2];
-  if (argv.empty() || pipe2(out, O_CLOEXEC) != 0) return r.error = "cannot create a pipe", r;
-  if (pipe2(err, O_CLOEXEC) != 0 || pipe2(report, O_CLOEXEC) != 0) return r.error = "cannot create a pipe", r;
+  int out[2] = {-1, -1}, err[2] = {-1, -1}, report[2] = {-1, -1};
+  if (argv.empty() || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0 || pipe2(report, O_CLOEXEC) != 0) {
+    for (int fd : {out[0], out[1], err[0], err[1], report[0], report[1]}) {
+      if (fd >= 0) ::close(fd);
+    }
+    r.error = argv.empty() ? "no command" : fmt::format("cannot create a pipe: {}", strerror(errno));
+    return r;
+  }
   pid_t pid = fork();
   if (pid == 0) exec_child(argv, out[1], err[1], report[1]);
   for (int fd : {out[1], err[1], report[1]}) ::close(fd);
   if (pid < 0) {
     for (int fd : {out[0], err[0], report[0]}) ::close(fd);
-    return r.error = fmt::format("fork: {}", strerror(errno)), r;
+    r.error = fmt::format("fork: {}", strerror(errno));
+    return r;
   }
   int child_errno = 0;
   bool exec_failed = ::read(report[0], &child_errno, sizeof child_errno) == sizeof child_errno;

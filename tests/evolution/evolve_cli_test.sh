@@ -35,6 +35,10 @@ expect 2 '--dry-run previews a new run' -- "$rv" evolve --resume "$tmp/dry" --dr
 expect 2 'executor.time_limit. must be a Slurm time' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" \
   --dry-run --set executor.time_limit=soon
 [ ! -e "$tmp/dry" ] || { echo "FAIL: --dry-run created the run directory"; fails=$((fails + 1)); }
+# The slurm executor on a machine without Slurm's commands.
+expect 2 'sbatch. was not found on PATH. Install Slurm.s client commands' -- env PATH=/nonexistent "$rv" evolve \
+  examples/presets/quick.toml --run-dir "$tmp/noslurm" --set executor.kind=slurm
+expect 2 'was not found on PATH' -- env PATH=/nonexistent "$rv" evolve --resume "$tmp/noslurm" --set executor.probe=false
 
 run="$tmp/run"
 expect 0 'evolve: best individual' -- "$rv" evolve examples/presets/quick.toml --run-dir "$run" --plain \

@@ -133,6 +133,13 @@ TEST_CASE("slurm: a vanished task counts only with its exit file; other verdicts
   CHECK(unwritable.message.find("node7") != std::string::npos);
   CHECK(judge(oom[2], std::nullopt).phase == TaskPhase::Lost);
   CHECK(judge(oom[3], std::nullopt).phase == TaskPhase::Active);
+  // Recorded from a node that does not see the run directory (cluster.sh --hide).
+  std::vector<SlurmTaskState> hidden = parse_squeue("2_0|2|0|FAILED|JobLaunchFailure|53|localhost|\n");
+  REQUIRE(hidden.size() == 1);
+  TaskVerdict never = judge(hidden[0], std::nullopt, false);
+  CHECK(never.kind == EndKind::NotStarted);
+  CHECK(never.message.find("every node shares") != std::string::npos);
+  CHECK(judge(hidden[0], std::nullopt, true).kind == EndKind::Signalled);
 }
 
 namespace {

@@ -4,8 +4,12 @@
 # systemd) with a slurm.conf of their own, everything under DIR, on free
 # ports, so it neither needs nor touches a system-wide Slurm or munge.
 #
-#   cluster.sh up DIR     start it; prints `export SLURM_CONF=DIR/slurm.conf`
-#                         (eval it, or pass SLURM_CONF to the commands)
+#   cluster.sh up DIR [--hide PATH]
+#                         start it; prints `export SLURM_CONF=DIR/slurm.conf`
+#                         (eval it, or pass SLURM_CONF to the commands).
+#                         --hide: the node sees an empty tmpfs at PATH (slurmd
+#                         in its own mount namespace), like a node that does
+#                         not share that directory
 #   cluster.sh down DIR   stop whatever of it runs (safe to call twice, or
 #                         after a failed `up`)
 #   cluster.sh status DIR exit 0 when the controller answers
@@ -16,10 +20,11 @@
 # (MinJobAge keeps finished jobs listed for an hour).
 set -euo pipefail
 
-usage() { echo "usage: cluster.sh up|down|status DIR" >&2; exit 2; }
-[ $# -eq 2 ] || usage
+usage() { echo "usage: cluster.sh up|down|status DIR [--hide PATH]" >&2; exit 2; }
+[ $# -eq 2 ] || { [ $# -eq 4 ] && [ "$1" = up ] && [ "$3" = --hide ]; } || usage
 action="$1"
 dir="$2"
+hide="${4:-}"
 
 # A TCP port nobody listens on (bash's /dev/tcp: a refused connection).
 free_port() {
@@ -135,7 +140,13 @@ up() {
   start_munge || fail_up "munged did not start"
   slurmctld -c -i -f "$SLURM_CONF" || fail_up "slurmctld did not start"
   wait_for 20 scontrol ping || fail_up "slurmctld does not answer"
-  slurmd -N localhost -f "$SLURM_CONF" || fail_up "slurmd did not start"
+  if [ -n "$hide" ]; then
+    mkdir -p "$hide"
+    unshare --mount --propagation private sh -c 'mount -t tmpfs none "$1" && exec slurmd -N localhost -f "$2"' \
+      sh "$hide" "$SLURM_CONF" || fail_up "slurmd did not start (with $hide hidden)"
+  else
+    slurmd -N localhost -f "$SLURM_CONF" || fail_up "slurmd did not start"
+  fi
   wait_for 30 node_idle || fail_up "the node did not come up"
   echo "export SLURM_CONF=$dir/slurm.conf"
 }

@@ -9,9 +9,13 @@
 #             cancelled (vanishes: resubmitted, not counted as a failure)
 #   timeout   a task past its Slurm time limit (one minute, Slurm's
 #             smallest; enforced within about 30 s after that)
+#   unshared  a node that does not see the run directory (cluster.sh
+#             --hide): the probe stops the run with a clear message; without
+#             the probe every training fails saying why
 #   resume    the evolution killed with -9 while an array runs, resumed: it
-#             reattaches (no second submission) and ends like a run that was
-#             never interrupted
+#             reattaches (no second submission; also when only the array's
+#             name was recorded) and ends like a run that was never
+#             interrupted
 # Usage: slurm_test.sh CASE REVOLVEC FAKE_TRAINER TMPDIR
 # Exits 77 (skipped) without the Slurm packages or root.
 set -euo pipefail
@@ -33,7 +37,9 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 1' INT TERM
-eval "$("$here/cluster.sh" up "$cluster")"
+hide=()  # unshared: the node sees an empty directory at $tmp/hidden
+[ "$case_" != unshared ] || hide=(--hide "$tmp/hidden")
+eval "$("$here/cluster.sh" up "$cluster" "${hide[@]}")"
 
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -139,6 +145,14 @@ resume)
   wait "$evolve_pid" 2>/dev/null || true
   evolve_pid=""
   task_is "$tmp/run" 5 RUNNING || fail "the array did not outlive the loop"
+  # As if the kill came between sbatch's answer and the database update: no
+  # handles, and slurm-job files that name the array but not its id.
+  /usr/bin/python3 -c "import sqlite3; c=sqlite3.connect('$tmp/run/run.db')
+c.execute(\"UPDATE individuals SET executor_handle='' WHERE generation=1\"); c.commit()"
+  for i in 5 6 7 8; do
+    read -r handle name <"$tmp/run/individuals/$i/train-1/slurm-job"
+    echo "$name ${handle#*_}" >"$tmp/run/individuals/$i/train-1/slurm-job"
+  done
   "$rv" evolve --resume "$tmp/run" --plain >"$tmp/resume.log" 2>&1 || { fail "resume exited $?"; cat "$tmp/resume.log"; }
   [ "$(arrays "$tmp/run" quick)" = 3 ] || fail "expected 3 job arrays (one per generation), found $(arrays "$tmp/run" quick)"
   for i in $(seq 12); do expect_field "$tmp/run" "$i" train_dir "train-1$"; done
@@ -146,6 +160,19 @@ resume)
   "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/local" "${small[@]}" --plain >"$tmp/local.log" 2>&1 ||
     fail "the local run failed"
   same_runs "$tmp/run" "$tmp/local"
+  ;;
+unshared)
+  run="$tmp/hidden/run"
+  small=(--set run.generations=1 --set run.individuals=2 --set "$fake_command")
+  out="$("$rv" evolve examples/presets/quick.toml --run-dir "$run" "${small[@]}" "${slurm[@]}" 2>&1)" &&
+    fail "evolve went on although the node cannot see the run directory"
+  grep -q "filesystem every node mounts at the same path" <<<"$out" || fail "no clear message: $out"
+  grep -q -- "--resume $run" <<<"$out" || fail "no hint how to go on: $out"
+  "$rv" evolve --resume "$run" --set executor.probe=false "${slurm[@]}" >"$tmp/resume.log" 2>&1 ||
+    fail "resume without the probe exited $?"
+  expect_field "$run" 1 status failed
+  expect_field "$run" 1 error "could not be launched on localhost"
+  expect_field "$run" 2 error "every node shares"
   ;;
 *)
   echo "unknown case $case_"; exit 2 ;;
