@@ -40,3 +40,11 @@ else
   "$build/bench/bench_rl"
 fi
 rm -f "$pyjson"
+echo
+echo "## The slurm executor's cost per generation against the local executor"
+echo
+if command -v slurmctld >/dev/null && [ "$(id -u)" -eq 0 ]; then
+  bench/executor_overhead.sh
+else
+  echo "(skipped: needs the Slurm packages and root; docs/evolution.md has the last result)"
+fi

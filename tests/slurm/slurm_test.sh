@@ -17,7 +17,8 @@
 #             name was recorded) and ends like a run that was never
 #             interrupted
 # Usage: slurm_test.sh CASE REVOLVEC FAKE_TRAINER TMPDIR
-# Exits 77 (skipped) without the Slurm packages or root.
+# Exits 77 (skipped) without the Slurm packages or root (unshared: or
+# without mount namespaces).
 set -euo pipefail
 case_="$1" rv="$2" fake="$3" tmp="$4"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -25,6 +26,15 @@ for c in munged slurmctld slurmd sbatch; do
   command -v "$c" >/dev/null || { echo "SKIP: $c missing (scripts/setup.sh installs Slurm)"; exit 77; }
 done
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: slurmd needs root"; exit 77; }
+if [ "$case_" = unshared ]; then
+  probe_dir="$(mktemp -d)"
+  if ! unshare --mount --propagation private sh -c 'mount -t tmpfs none "$1"' sh "$probe_dir" 2>/dev/null; then
+    rmdir "$probe_dir"
+    echo "SKIP: no mount namespaces here (unshare --mount)"
+    exit 77
+  fi
+  rmdir "$probe_dir"
+fi
 
 rm -rf "$tmp"
 mkdir -p "$tmp"
