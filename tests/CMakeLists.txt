@@ -101,7 +101,7 @@ add_test(NAME evolve_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/evolution/evo
 # The slurm executor on a private single-node Slurm cluster (tests/slurm/:
 # munged, slurmctld and slurmd started under a temporary folder, torn down
 # also on failure). Skipped (77) without the Slurm packages or root.
-foreach(slurm_case evolve failures timeout resume unshared)
+foreach(slurm_case evolve failures timeout resume misconfigured)
   add_test(NAME slurm_${slurm_case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh" ${slurm_case} $<TARGET_FILE:revolvec>
                    $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/slurm_${slurm_case}_tmp"

@@ -9,7 +9,9 @@
 #             cancelled (vanishes: resubmitted, not counted as a failure)
 #   timeout   a task past its Slurm time limit (one minute, Slurm's
 #             smallest; enforced within about 30 s after that)
-#   unshared  a node that does not see the run directory (cluster.sh
+#   misconfigured
+#             a partition sbatch rejects (the probe, then the array, say
+#             so); a node that does not see the run directory (cluster.sh
 #             --hide): the probe stops the run with a clear message; without
 #             the probe every training fails saying why
 #   resume    the evolution killed with -9 while an array runs, resumed: it
@@ -17,7 +19,7 @@
 #             name was recorded) and ends like a run that was never
 #             interrupted
 # Usage: slurm_test.sh CASE REVOLVEC FAKE_TRAINER TMPDIR
-# Exits 77 (skipped) without the Slurm packages or root (unshared: or
+# Exits 77 (skipped) without the Slurm packages or root (misconfigured: or
 # without mount namespaces).
 set -euo pipefail
 case_="$1" rv="$2" fake="$3" tmp="$4"
@@ -26,7 +28,7 @@ for c in munged slurmctld slurmd sbatch; do
   command -v "$c" >/dev/null || { echo "SKIP: $c missing (scripts/setup.sh installs Slurm)"; exit 77; }
 done
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: slurmd needs root"; exit 77; }
-if [ "$case_" = unshared ]; then
+if [ "$case_" = misconfigured ]; then
   probe_dir="$(mktemp -d)"
   if ! unshare --mount --propagation private sh -c 'mount -t tmpfs none "$1"' sh "$probe_dir" 2>/dev/null; then
     rmdir "$probe_dir"
@@ -47,8 +49,8 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 1' INT TERM
-hide=()  # unshared: the node sees an empty directory at $tmp/hidden
-[ "$case_" != unshared ] || hide=(--hide "$tmp/hidden")
+hide=()  # misconfigured: the node sees an empty directory at $tmp/hidden
+[ "$case_" != misconfigured ] || hide=(--hide "$tmp/hidden")
 eval "$("$here/cluster.sh" up "$cluster" "${hide[@]}")"
 
 fails=0
@@ -171,9 +173,17 @@ c.execute(\"UPDATE individuals SET executor_handle='' WHERE generation=1\"); c.c
     fail "the local run failed"
   same_runs "$tmp/run" "$tmp/local"
   ;;
-unshared)
-  run="$tmp/hidden/run"
+misconfigured)
   small=(--set run.generations=1 --set run.individuals=2 --set "$fake_command")
+  out="$("$rv" evolve examples/presets/quick.toml --run-dir "$tmp/p1" "${small[@]}" "${slurm[@]}" \
+    --set executor.partition=nosuch 2>&1)" && fail "evolve went on with a partition that does not exist"
+  grep -q "sbatch rejected the probe job.*invalid partition.*check executor.partition" <<<"$out" ||
+    fail "no clear message for a bad partition (probe): $out"
+  out="$("$rv" evolve examples/presets/quick.toml --run-dir "$tmp/p2" "${small[@]}" "${slurm[@]}" \
+    --set executor.partition=nosuch --set executor.probe=false 2>&1)" && fail "evolve went on with a bad partition"
+  grep -q "sbatch rejected the job array: sbatch: error: invalid partition" <<<"$out" && grep -q "check executor.partition" \
+    <<<"$out" || fail "no clear message for a bad partition (array): $out"
+  run="$tmp/hidden/run"
   out="$("$rv" evolve examples/presets/quick.toml --run-dir "$run" "${small[@]}" "${slurm[@]}" 2>&1)" &&
     fail "evolve went on although the node cannot see the run directory"
   grep -q "filesystem every node mounts at the same path" <<<"$out" || fail "no clear message: $out"
