@@ -85,7 +85,8 @@ add_executable(rv_evolution_tests
   evolution/llm_test.cpp
   evolution/run_test.cpp
   evolution/kill_test.cpp
-  evolution/slurm_test.cpp)
+  evolution/slurm_test.cpp
+  evolution/slurm_executor_test.cpp)
 target_link_libraries(rv_evolution_tests PRIVATE rv_evolution PkgConfig::HTTPLIB doctest::doctest)
 target_compile_definitions(rv_evolution_tests PRIVATE
   REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"

@@ -285,13 +285,15 @@ std::vector<JobEnd> SlurmExecutor::poll(std::chrono::milliseconds wait) {
   std::vector<JobEnd> ended;
   auto deadline = Clock::now() + wait;
   for (;;) {
+    auto query_interval = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(s_.executor.poll_seconds));
+    if (!tasks_.empty() && Clock::now() >= next_look_) {
+      collect_exit_files(ended);
+      next_look_ = Clock::now() + std::min<Clock::duration>(kExitFileInterval, query_interval);
+    }
     if (!tasks_.empty() && Clock::now() >= next_query_) {
       refresh(ended);
-      next_query_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(s_.executor.poll_seconds));
-    } else if (!tasks_.empty() && Clock::now() >= next_look_) {
-      collect_exit_files(ended);
-      next_look_ = Clock::now() + kExitFileInterval;
+      next_query_ = Clock::now() + query_interval;
     }
     if (!ended.empty() || tasks_.empty() || Clock::now() >= deadline) break;
     std::this_thread::sleep_until(std::min({deadline, next_query_, next_look_}));

@@ -1,7 +1,10 @@
 // Trainings as tasks of Slurm job arrays: each `submit` (a generation, or
 // one retry) becomes one array whose script (slurm_script.h) is kept in
 // RUN/slurm/. States come from squeue every executor.poll_seconds
-// (slurm_state.h: no slurmdbd needed).
+// (slurm_state.h: no slurmdbd needed); in between, the exit files the tasks
+// write into the shared run directory are looked for four times a second
+// (at every poll when poll_seconds is shorter), so a training that returns
+// is noticed at once without asking the controller more often.
 //
 // What survives the loop: tasks keep running when the loop is killed. The
 // handle "slurm:JOBID_TASK" goes into the run database, and before sbatch
