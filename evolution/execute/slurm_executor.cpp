@@ -152,7 +152,14 @@ std::vector<std::string> SlurmExecutor::start_array(std::vector<TrainingJob> job
 
 std::vector<std::string> SlurmExecutor::submit(std::span<const TrainingJob> jobs) {
   if (jobs.empty()) return {};
-  return start_array({jobs.begin(), jobs.end()}, 0);
+  std::vector<TrainingJob> copy(jobs.begin(), jobs.end());
+  for (TrainingJob& j : copy) {
+    // A relative program path means the loop's directory, as it would locally; tasks start in RUN/slurm.
+    if (!j.argv.empty() && j.argv[0].find('/') != std::string::npos && fs::path(j.argv[0]).is_relative()) {
+      j.argv[0] = fs::absolute(j.argv[0]).lexically_normal().string();
+    }
+  }
+  return start_array(std::move(copy), 0);
 }
 
 std::optional<std::vector<SlurmTaskState>> SlurmExecutor::query(const std::vector<int64_t>& arrays,

@@ -126,7 +126,7 @@ failures)
   expect_field "$tmp/run" 2 error "exit status 3"
   expect_field "$tmp/run" 2 error "fails on purpose"
   expect_field "$tmp/run" 2 train_dir "train-2$"
-  events "$tmp/run" retry 3 | grep -q "was cancelled" || fail "individual 3: no retry after a cancellation"
+  grep -q "was cancelled" <<<"$(events "$tmp/run" retry 3)" || fail "individual 3: no retry after a cancellation"
   grep -q "CANCELLED AT" "$tmp/run/individuals/3/train-1/train.log" || fail "individual 3: Slurm's note not in its log"
   expect_field "$tmp/run" 3 status rated
   expect_field "$tmp/run" 3 train_dir "train-2$"
