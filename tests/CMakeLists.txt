@@ -85,10 +85,13 @@ add_executable(rv_evolution_tests
   evolution/offline_test.cpp
   evolution/llm_test.cpp
   evolution/run_test.cpp
-  evolution/kill_test.cpp)
+  evolution/kill_test.cpp
+  evolution/slurm_test.cpp
+  evolution/slurm_executor_test.cpp)
 target_link_libraries(rv_evolution_tests PRIVATE rv_evolution PkgConfig::HTTPLIB doctest::doctest)
 target_compile_definitions(rv_evolution_tests PRIVATE
   REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/evolution_tmp")
 add_dependencies(rv_evolution_tests revolvec rv_fake_trainer)
 revolvec_warnings(rv_evolution_tests)
@@ -96,3 +99,14 @@ add_test(NAME evolution COMMAND rv_evolution_tests)
 add_test(NAME evolve_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/evolution/evolve_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/evolve_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The slurm executor on a private single-node Slurm cluster (tests/slurm/:
+# munged, slurmctld and slurmd started under a temporary folder, torn down
+# also on failure). Skipped (77) without the Slurm packages or root.
+foreach(slurm_case evolve failures timeout resume misconfigured)
+  add_test(NAME slurm_${slurm_case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh" ${slurm_case} $<TARGET_FILE:revolvec>
+                   $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/slurm_${slurm_case}_tmp"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(slurm_${slurm_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 900)
+endforeach()
