@@ -175,7 +175,7 @@ int run_runs(const RunsArgs& args) {
         std::cerr << "revolvec runs close-round: no feedback round is open\n";
         return 1;
       }
-      close_round_with_elo(db, round->generation);
+      close_round_rated(db, round->generation, run_rating_method(db));
       fmt::print("closed feedback round {} ({} comparisons in the run)\n", round->generation, comparisons(db).size());
       return 0;
     }

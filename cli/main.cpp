@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/evolve_commands.h"
+#include "cli/feedback_commands.h"
 
 namespace {
 
@@ -141,6 +142,18 @@ int main(int argc, char** argv) {
   runs_cmd->add_option("--emit", runs.emit, "best: write the best program to this file (- for stdout)");
   runs_cmd->add_flag("--json", runs.json, "show: as JSON");
 
+  rv::cli::FeedbackArgs feedback;
+  CLI::App* feedback_cmd = app.add_subcommand("feedback", "Human feedback: serve the judging page, invite evaluators, status");
+  feedback_cmd->add_option("action", feedback.action, "serve, invite or status")
+      ->required()->check(CLI::IsMember({"serve", "invite", "status"}));
+  feedback_cmd->add_option("run", feedback.run, "The run directory")->required();
+  feedback_cmd->add_option("--bind", feedback.bind, "serve: the address to listen on (default 127.0.0.1)");
+  feedback_cmd->add_option("--port", feedback.port, "serve: the port (default 8080; 0 picks a free one)")
+      ->check(CLI::Range(0, 65535));
+  feedback_cmd->add_option("--count", feedback.count, "invite: how many invitation links")->check(CLI::Range(1, 10000));
+  feedback_cmd->add_option("--url", feedback.url, "invite: the server's address as evaluators reach it");
+  feedback_cmd->add_flag("--json", feedback.json, "status: as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -168,6 +181,7 @@ int main(int argc, char** argv) {
     }
     return rv::cli::run_runs(runs);
   }
+  if (feedback_cmd->parsed()) return rv::cli::run_feedback(feedback);
   if (eval_cmd->parsed()) return rv::cli::run_eval(eval);
   if (compile_cmd->parsed()) return rv::cli::run_compile(compile);
   if (train_cmd->parsed()) return rv::cli::run_train(train);

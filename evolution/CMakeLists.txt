@@ -3,9 +3,10 @@
 # modes. Prompts from prompts/ are compiled into the library.
 find_package(SQLite3 REQUIRED)
 find_package(CURL REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 set(prompt_files "")
-foreach(p system init mutation_auto mutation_human crossover_auto crossover_human repair)
+foreach(p system init mutation_auto mutation_human crossover_auto crossover_human repair feedback_human)
   list(APPEND prompt_files "${p}=${PROJECT_SOURCE_DIR}/prompts/${p}.md")
 endforeach()
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_prompts.cpp"
@@ -28,6 +29,10 @@ add_library(rv_evolution STATIC
   operators/offline_operator.cpp
   feedback/stats_text.cpp
   feedback/elo.cpp
+  feedback/bradley_terry.cpp
+  feedback/feedback_text.cpp
+  feedback/evaluators.cpp
+  feedback/pair_schedule.cpp
   feedback/human_feedback.cpp
   feedback/feedback_provider.cpp
   llm/chat_client.cpp
@@ -39,5 +44,23 @@ add_library(rv_evolution STATIC
 target_include_directories(rv_evolution PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_evolution
   PUBLIC rv_compiler rv_envs rv_environments SQLite::SQLite3 nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE rv_render tomlplusplus::tomlplusplus CURL::libcurl)
+  PRIVATE rv_render tomlplusplus::tomlplusplus CURL::libcurl Eigen3::Eigen)
 revolvec_warnings(rv_evolution)
+
+# The feedback server (issue 7): cpp-httplib routes, the API, and the pages
+# of evolution/feedback/web/ compiled into the library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+set(web_files "")
+foreach(f judge.html admin.html style.css judge.js admin.js)
+  list(APPEND web_files "${f}=${CMAKE_CURRENT_SOURCE_DIR}/feedback/web/${f}")
+endforeach()
+revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_web.cpp"
+  NAMESPACE rv::evo FUNCTION embedded_web FILES ${web_files})
+add_library(rv_feedback_server STATIC
+  feedback/feedback_api.cpp
+  feedback/feedback_admin.cpp
+  feedback/feedback_server.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_web.cpp")
+target_link_libraries(rv_feedback_server PUBLIC rv_evolution PRIVATE PkgConfig::HTTPLIB)
+revolvec_warnings(rv_feedback_server)

@@ -95,3 +95,27 @@ add_test(NAME evolution COMMAND rv_evolution_tests)
 add_test(NAME evolve_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/evolution/evolve_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/evolve_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# Human feedback (tests/feedback/): Elo and Bradley-Terry, the pair
+# schedule and exactly-once storage, the feedback server over HTTP, and a
+# whole run in human mode judged through the API by scripted evaluators.
+add_executable(rv_feedback_tests
+  feedback/main.cpp
+  feedback/feedback_support.cpp
+  feedback/rating_test.cpp
+  feedback/schedule_test.cpp
+  feedback/server_test.cpp
+  feedback/human_run_test.cpp
+  evolution/support.cpp
+  evolution/fake_llm_server.cpp)
+target_link_libraries(rv_feedback_tests PRIVATE rv_feedback_server rv_evolution PkgConfig::HTTPLIB doctest::doctest)
+target_compile_definitions(rv_feedback_tests PRIVATE
+  REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/feedback_tmp")
+add_dependencies(rv_feedback_tests revolvec rv_fake_trainer)
+revolvec_warnings(rv_feedback_tests)
+add_test(NAME feedback COMMAND rv_feedback_tests)
+
+add_test(NAME feedback_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/feedback/feedback_cli_test.sh"
+         $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/feedback_cli_tmp"
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -10,8 +10,7 @@ std::map<int64_t, double> elo_ratings(const std::vector<Match>& matches, double 
     double& a = r.try_emplace(m.left, start).first->second;
     double& b = r.try_emplace(m.right, start).first->second;
     double expected_a = 1.0 / (1.0 + std::pow(10.0, (b - a) / 400.0));
-    double score_a = m.outcome == Outcome::LeftWins ? 1.0 : m.outcome == Outcome::RightWins ? 0.0 : 0.5;
-    double delta = k * (score_a - expected_a);
+    double delta = k * (left_score(m.outcome) - expected_a);
     a += delta;
     b -= delta;
   }

@@ -8,6 +8,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "evolution/feedback/bradley_terry.h"
+#include "evolution/feedback/feedback_text.h"
+
 namespace rv::evo {
 
 namespace {
@@ -35,21 +38,6 @@ json aspects(const std::vector<std::string>& good, const std::vector<std::string
 FeedbackRound read_round(const Statement& s) {
   return {static_cast<int>(s.integer(0)), s.text(1),
           json::parse(s.text(2)).get<std::vector<int64_t>>()};
-}
-
-// "Satisfactory: lane keeping (3 of 4 judgements). Needs improvement: ..."
-std::string aspect_feedback(const std::map<std::string, int>& good, const std::map<std::string, int>& bad,
-                            int judged) {
-  auto list = [&](const std::map<std::string, int>& m) {
-    std::vector<std::string> items;
-    for (const auto& [aspect, n] : m) items.push_back(fmt::format("{} ({} of {} judgements)", aspect, n, judged));
-    return fmt::format("{}", fmt::join(items, ", "));
-  };
-  if (judged == 0) return "No human judgement yet.";
-  std::string text;
-  if (!good.empty()) text += "Satisfactory: " + list(good) + ".";
-  if (!bad.empty()) text += std::string(text.empty() ? "" : " ") + "Needs improvement: " + list(bad) + ".";
-  return text.empty() ? "The judges ticked no aspect." : text;
 }
 
 }  // namespace
@@ -153,35 +141,47 @@ std::vector<HumanRating> round_ratings(RunDb& db, int generation) {
   return out;
 }
 
-std::vector<HumanRating> elo_ratings_from_comparisons(RunDb& db, const std::vector<int64_t>& individuals) {
-  std::vector<Comparison> all = comparisons(db);
+std::vector<HumanRating> ratings_from_comparisons(RunDb& db, const std::vector<int64_t>& individuals,
+                                                  RatingMethod method) {
   std::vector<Match> matches;
-  std::map<int64_t, std::map<std::string, int>> good, bad;
-  std::map<int64_t, int> judged;
-  for (const Comparison& c : all) {
+  std::map<int64_t, AspectTally> tally;
+  for (const Comparison& c : comparisons(db)) {
     matches.push_back({c.left, c.right, c.outcome});
-    for (const auto& a : c.left_satisfactory) ++good[c.left][a];
-    for (const auto& a : c.left_needs_work) ++bad[c.left][a];
-    for (const auto& a : c.right_satisfactory) ++good[c.right][a];
-    for (const auto& a : c.right_needs_work) ++bad[c.right][a];
-    ++judged[c.left];
-    ++judged[c.right];
+    tally[c.left].add(left_score(c.outcome), c.left_satisfactory, c.left_needs_work);
+    tally[c.right].add(1.0 - left_score(c.outcome), c.right_satisfactory, c.right_needs_work);
   }
-  std::map<int64_t, double> elo = elo_ratings(matches);
-  std::vector<HumanRating> out;
+  std::map<int64_t, double> rating;
+  if (method == RatingMethod::Elo) {
+    rating = elo_ratings(matches);
+  } else {
+    for (const auto& [id, r] : bradley_terry(matches, individuals)) rating[id] = r.rating;
+  }
   std::set<int64_t> ids(individuals.begin(), individuals.end());
-  for (const auto& [id, rating] : elo) ids.insert(id);
+  for (const auto& [id, r] : rating) ids.insert(id);
+  std::vector<HumanRating> out;
   for (int64_t id : ids) {
-    double rating = elo.contains(id) ? elo[id] : 1500.0;
-    out.push_back({id, rating, aspect_feedback(good[id], bad[id], judged[id]), judged[id]});
+    const AspectTally& t = tally[id];
+    out.push_back({id, rating.contains(id) ? rating[id] : 1500.0, human_feedback_text(t), t.judged});
   }
   return out;
 }
 
-void close_round_with_elo(RunDb& db, int generation) {
+std::vector<HumanRating> elo_ratings_from_comparisons(RunDb& db, const std::vector<int64_t>& individuals) {
+  return ratings_from_comparisons(db, individuals, RatingMethod::Elo);
+}
+
+void close_round_rated(RunDb& db, int generation, RatingMethod method) {
   auto round = feedback_round(db, generation);
   if (!round) throw std::invalid_argument(fmt::format("no feedback round {}", generation));
-  close_round(db, generation, elo_ratings_from_comparisons(db, round->individuals));
+  db.db().transaction([&] { close_round(db, generation, ratings_from_comparisons(db, round->individuals, method)); });
+}
+
+void close_round_with_elo(RunDb& db, int generation) { close_round_rated(db, generation, RatingMethod::Elo); }
+
+RatingMethod run_rating_method(RunDb& db) {
+  std::string text = db.meta("config");
+  if (text.empty()) return RatingMethod::Elo;
+  return parse_config(text, "run.db config").feedback.rating;
 }
 
 }  // namespace rv::evo

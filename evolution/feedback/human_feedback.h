@@ -14,8 +14,9 @@
 //      close_round(g, ratings): one transaction writes a fitness and a
 //      feedback text for every individual it rates (earlier generations
 //      may be re-rated) and marks the round `closed`.
-//      close_round_with_elo computes the ratings with Elo over all of the
-//      run's comparisons and the feedback from the ticked aspects.
+//      close_round_rated computes the ratings with Elo (or Bradley-Terry)
+//      over all of the run's comparisons and the feedback from the ticked
+//      aspects (feedback_text.h).
 //   4. The loop sees the closed round, copies the ratings into the
 //      individuals and goes on with selection.
 #pragma once
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "evolution/feedback/elo.h"
+#include "evolution/run/config.h"
 #include "evolution/store/run_db.h"
 
 namespace rv::evo {
@@ -67,10 +69,18 @@ std::vector<Comparison> comparisons(RunDb& db);  // in the order they were made
 void close_round(RunDb& db, int generation, const std::vector<HumanRating>& ratings);
 std::vector<HumanRating> round_ratings(RunDb& db, int generation);
 
-// Elo over every comparison of the run; the feedback text per individual
-// from the aspects ticked on its side ("Satisfactory: ... Needs
-// improvement: ..." with counts). Individuals never compared keep 1500.
+// Ratings over every comparison of the run (Elo replayed in stored order,
+// or Bradley-Terry with one virtual tie per individual); the feedback text
+// per individual from the aspects ticked on its side (feedback_text.h).
+// Individuals never compared keep 1500.
+std::vector<HumanRating> ratings_from_comparisons(RunDb& db, const std::vector<int64_t>& individuals,
+                                                  RatingMethod method = RatingMethod::Elo);
 std::vector<HumanRating> elo_ratings_from_comparisons(RunDb& db, const std::vector<int64_t>& individuals);
+// Closes the round with ratings_from_comparisons of its individuals and of
+// everyone compared so far.
+void close_round_rated(RunDb& db, int generation, RatingMethod method);
 void close_round_with_elo(RunDb& db, int generation);
+// The rating method of the run's stored configuration.
+RatingMethod run_rating_method(RunDb& db);
 
 }  // namespace rv::evo

@@ -32,6 +32,8 @@ const char* feedback_name(FeedbackMode m) {
   return "?";
 }
 
+const char* rating_name(RatingMethod m) { return m == RatingMethod::Elo ? "elo" : "bradley-terry"; }
+
 namespace {
 
 std::string where(const toml::node& n) {
@@ -212,6 +214,7 @@ void read_feedback(TableReader& r, FeedbackSection& s) {
   r.integer("comparisons", s.comparisons, 1, 1000);
   r.number("poll_seconds", s.poll_seconds, 0.01, 3600);
   r.boolean("render_videos", s.render_videos);
+  r.choice("rating", s.rating, {{"elo", RatingMethod::Elo}, {"bradley-terry", RatingMethod::BradleyTerry}});
 }
 
 const toml::table* section(const toml::table& root, std::string_view name,
@@ -334,7 +337,7 @@ std::string config_to_toml(const RunConfig& c) {
   const FeedbackSection& f = c.feedback;
   root.insert("feedback", toml::table{{"mode", feedback_name(f.mode)}, {"noise", f.noise},
                                       {"comparisons", f.comparisons}, {"poll_seconds", f.poll_seconds},
-                                      {"render_videos", f.render_videos}});
+                                      {"render_videos", f.render_videos}, {"rating", rating_name(f.rating)}});
   std::ostringstream out;
   out << "# The resolved configuration of this run (revolvec evolve --resume reads it).\n"
       << toml::toml_formatter(root) << "\n";

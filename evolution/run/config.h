@@ -27,10 +27,12 @@ class ConfigError : public std::runtime_error {
 enum class Strategy { Revolve, Eureka, MutationOnly, CrossoverOnly };
 enum class OperatorKind { Offline, Llm };
 enum class FeedbackMode { Auto, Simulated, Human };
+enum class RatingMethod { Elo, BradleyTerry };
 
 const char* strategy_name(Strategy s);
 const char* operator_name(OperatorKind k);
 const char* feedback_name(FeedbackMode m);
+const char* rating_name(RatingMethod m);
 
 struct RunSection {
   std::string name = "run";             // run name; the run directory is <directory>/<name>
@@ -87,7 +89,9 @@ struct TrainingSection {
 struct FeedbackSection {
   FeedbackMode mode = FeedbackMode::Auto;
   double noise = 0.1;                   // simulated: Bradley-Terry scale on the automatic fitness
-  int comparisons = 4;                  // simulated: comparisons per new individual
+  int comparisons = 4;                  // per new individual (simulated: drawn; human: the pair
+                                        // schedule's Q, at least this many judgements each)
+  RatingMethod rating = RatingMethod::Elo;  // simulated, human: "elo" or "bradley-terry"
   double poll_seconds = 2;              // human: how often the loop looks for a closed round
   bool render_videos = true;            // human: render each trajectory to a .webm for the page
 };
