@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package revolvec needs to build, test and fuzz.
+# Installs every Debian package revolvec needs to build, test and fuzz, and
+# the one npm package of the browser test (playwright-core, pinned in
+# tests/browser/package-lock.json) into tests/browser/node_modules.
 #
 # Idempotent and non-interactive: packages already present are not touched,
 # and apt is only called when something is missing. Runs as root or through
@@ -32,7 +34,27 @@ packages=(
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # benchmark baselines (/usr/bin/python3 with Debian's numpy and torch)
   python3-numpy python3-torch
+  # the feedback page's browser test: Debian's Chromium, driven headless by
+  # playwright-core (never a browser download)
+  chromium
 )
+# Node.js and npm run the browser test; machines that come with them (from
+# another source) keep theirs.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+install_browser_test() {
+  local dir="$root/tests/browser" want have
+  want="$(sed -n 's/.*"playwright-core": "\([0-9.]*\)".*/\1/p' "$dir/package.json")"
+  have="$(sed -n 's/.*"version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/playwright-core/package.json" 2>/dev/null | head -1)"
+  if [ "$want" = "$have" ]; then
+    echo "setup: playwright-core $have present"
+    return
+  fi
+  echo "setup: installing playwright-core $want into tests/browser/node_modules"
+  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -43,6 +65,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
+  install_browser_test
   exit 0
 fi
 
@@ -61,3 +84,4 @@ export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "setup: done"
+install_browser_test

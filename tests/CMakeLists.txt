@@ -116,6 +116,11 @@ add_dependencies(rv_feedback_tests revolvec rv_fake_trainer)
 revolvec_warnings(rv_feedback_tests)
 add_test(NAME feedback COMMAND rv_feedback_tests)
 
+# The feedback page in Debian's Chromium (tests/browser/: playwright-core
+# from npm, installed by scripts/setup.sh; skipped only without chromium).
+add_test(NAME feedback_browser COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh"
+         $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/browser_artifacts")
+set_tests_properties(feedback_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME feedback_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/feedback/feedback_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/feedback_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
