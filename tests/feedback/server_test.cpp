@@ -222,3 +222,27 @@ TEST_CASE("server: the admin closes the round with the run's rating method") {
   CHECK(round_ratings(db, 0).size() == 3);
   CHECK(body_of(c.Get("/api/pair", bearer(token)))["assignment"].is_null());
 }
+
+TEST_CASE("server: a restarted server shows the same pair again and has lost no judgement") {
+  TestRun run = make_test_run("server_restart", 4, 2);
+  std::string token;
+  {
+    RunDb db = RunDb::open(RunDir(run.dir).db_path());
+    token = invite_evaluators(db, 1)[0].token;
+  }
+  int64_t pending = 0, a = 0;
+  {
+    Running s(run.dir);
+    httplib::Client c = s.client();
+    a = body_of(c.Get("/api/pair", bearer(token)))["assignment"].get<int64_t>();
+    CHECK(c.Post("/api/judgement", bearer(token), judgement(a, "before"), "application/json")->status == 200);
+    pending = body_of(c.Get("/api/pair", bearer(token)))["assignment"].get<int64_t>();
+  }
+  Running again(run.dir);
+  httplib::Client c = again.client();
+  CHECK(body_of(c.Get("/api/pair", bearer(token)))["assignment"].get<int64_t>() == pending);
+  CHECK(body_of(c.Post("/api/judgement", bearer(token), judgement(a, "before"), "application/json"))["duplicate"] == true);
+  CHECK(c.Post("/api/judgement", bearer(token), judgement(pending, "after"), "application/json")->status == 200);
+  RunDb db = RunDb::open(RunDir(run.dir).db_path());
+  CHECK(comparisons(db).size() == 2);
+}
