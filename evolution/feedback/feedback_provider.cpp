@@ -77,7 +77,7 @@ class SimulatedFeedback : public FeedbackProvider {
  public:
   SimulatedFeedback(const RunConfig& c, std::vector<std::string> aspects)
       : seed_(c.run.seed), noise_(c.feedback.noise), comparisons_(c.feedback.comparisons),
-        aspects_(std::move(aspects)) {}
+        rating_(c.feedback.rating), aspects_(std::move(aspects)) {}
 
   bool rate(RunDb& db, int g) override {
     std::vector<Individual> children = trained(db, g);
@@ -91,7 +91,7 @@ class SimulatedFeedback : public FeedbackProvider {
     if (feedback_round(db, g)->status == "open") {
       db.db().transaction([&] {
         for (const Individual& c : children) judge(db, c, pool, g);
-        close_round_with_elo(db, g);
+        close_round_rated(db, g, rating_);
       });
     }
     apply_ratings(db, g);
@@ -130,6 +130,7 @@ class SimulatedFeedback : public FeedbackProvider {
   uint64_t seed_;
   double noise_;
   int comparisons_;
+  RatingMethod rating_;
   std::vector<std::string> aspects_;
 };
 
@@ -149,8 +150,8 @@ class HumanFeedback : public FeedbackProvider {
       round = feedback_round(db, g);
     }
     if (round->status != "closed") {
-      waiting_ = fmt::format("feedback round {} ({} individuals): waiting for the judges to close it", g,
-                             round->individuals.size());
+      waiting_ = fmt::format("feedback round {} ({} individuals): waiting for the judges to close it "
+                             "(revolvec feedback serve {})", g, round->individuals.size(), run_dir_);
       return false;
     }
     waiting_.clear();

@@ -6,10 +6,12 @@
 //   simulated  a stand-in judge for headless runs and tests: pairwise
 //              preferences drawn from the automatic fitness through a
 //              Bradley-Terry model with noise, and aspect checkboxes ticked
-//              with the same model, rated with Elo over all comparisons of
-//              the run (the human path exactly, without the person);
-//   human      opens a feedback round (human_feedback.h) and waits until the
-//              feedback server closes it.
+//              with the same model, rated with `feedback.rating` (Elo or
+//              Bradley-Terry) over all comparisons of the run (the human
+//              path exactly, without the person);
+//   human      renders the videos, opens a feedback round
+//              (human_feedback.h) and waits until the feedback server
+//              (feedback_server.h) or `revolvec runs close-round` closes it.
 // `rate` is idempotent: called again after a kill, it redoes nothing that
 // was recorded and reaches the same ratings.
 #pragma once

@@ -10,6 +10,9 @@
 //   events        a log of state changes, for `revolvec runs show`
 //   feedback_rounds, comparisons, human_ratings
 //                 the human-feedback interface (feedback/human_feedback.h)
+//   evaluators, assignments
+//                 the feedback server's tokens and pair schedule, created
+//                 when first needed (feedback/evaluators.h, pair_schedule.h)
 // Every mutating method is one transaction; callers combine several with
 // `db().transaction`. Timestamps are kept apart from the data that decides
 // the evolution so two runs can be compared with `canonical_dump`.

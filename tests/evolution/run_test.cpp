@@ -150,7 +150,7 @@ TEST_CASE("run: human feedback waits for the round to close, then uses the ratin
   LoopEnd end = LoopEnd::Stopped;
   std::thread loop([&] { end = evolve(c, dir, &stop); });
   int rounds = 0;
-  for (int tries = 0; tries < 600 && rounds < 2; ++tries) {
+  for (int tries = 0; tries < 6000 && rounds < 2; ++tries) {  // bounded: 5 minutes (rendering under load is slow)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!std::filesystem::exists(RunDir(dir).db_path())) continue;
     RunDb db = RunDb::open(RunDir(dir).db_path());
@@ -169,6 +169,7 @@ TEST_CASE("run: human feedback waits for the round to close, then uses the ratin
     close_round_with_elo(db, round->generation);
     ++rounds;
   }
+  if (rounds < 2) stop = true;  // gave up: end the loop instead of waiting for it forever
   loop.join();
   CHECK(rounds == 2);
   CHECK(end == LoopEnd::Finished);

@@ -74,13 +74,13 @@ TEST_CASE("human run: scripted evaluators judge every round through the API; the
   c.feedback.mode = FeedbackMode::Human;
   c.feedback.comparisons = 2;
   std::string dir = temp_dir("human_run");
-  std::atomic<bool> done{false};
+  std::atomic<bool> done{false}, stop{false};
   LoopEnd end = LoopEnd::Stopped;
   std::thread loop([&] {
-    end = evolve(c, dir, nullptr);
+    end = evolve(c, dir, &stop);
     done = true;
   });
-  for (int i = 0; i < 400 && !std::filesystem::exists(RunDir(dir).db_path()); ++i) {
+  for (int i = 0; i < 2000 && !std::filesystem::exists(RunDir(dir).db_path()); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   FeedbackServer server(dir);
@@ -94,7 +94,7 @@ TEST_CASE("human run: scripted evaluators judge every round through the API; the
   std::string admin = server.api().admin().token;
   httplib::Client client("127.0.0.1", port);
   int judged = 0, closed = 0;
-  for (int step = 0; step < 4000 && !done; ++step) {  // bounded: about 200 s at most
+  for (int step = 0; step < 6000 && !done; ++step) {  // bounded: 5 minutes at least, more with slow answers
     bool any = false;
     for (const Evaluator& e : evs) any = judge_one(client, e.token, judged) || any;
     if (any) continue;
@@ -105,6 +105,7 @@ TEST_CASE("human run: scripted evaluators judge every round through the API; the
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  stop = !done;  // gave up: end the loop instead of waiting for it forever
   loop.join();
   server.stop();
   serving.join();

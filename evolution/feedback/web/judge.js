@@ -103,6 +103,10 @@ async function submit() {
       say("Saved. Next pair…");
       break;
     } catch (e) {
+      if (e.status === 409) {  // judged already (another tab) or the round closed: move on
+        say("Not saved: " + e.message, true);
+        break;
+      }
       if (e.status || attempt >= 4) {  // the server answered: retrying the same form would not help
         say("Not saved: " + e.message, true);
         sending = false;
