@@ -121,8 +121,11 @@ void FeedbackServer::Impl::routes() {
   server.Get(R"(/media/([^/]+)/([^/]+))", [this](const httplib::Request& req, httplib::Response& res) {
     int status = 404;
     std::optional<std::string> path = api.media(token_of(req), req.matches[1], req.matches[2], status);
-    res.status = status;
-    if (path) res.set_content(read_file(*path), "video/webm");
+    if (!path) {
+      res.status = status;
+      return;
+    }
+    res.set_content(read_file(*path), "video/webm");  // status left to cpp-httplib: 206 for a Range request
   });
   server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "internal error";

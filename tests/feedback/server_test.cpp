@@ -123,6 +123,11 @@ TEST_CASE("server: media paths outside the videos are 404; the videos are served
   CHECK(ok->status == 200);
   CHECK(ok->body.find("not really a video") == 0);
   CHECK(ok->get_header_value("Content-Type") == "video/webm");
+  httplib::Headers range = bearer(token);
+  range.emplace("Range", "bytes=4-9");  // what a <video> element asks for when it seeks
+  auto part = c.Get("/media/" + id + "/video_0.webm", range);
+  CHECK(part->status == 206);
+  CHECK(part->body == "really");
   for (const std::string& path : std::vector<std::string>{"/media/../run.db", "/media/" + id + "/../../run.db", "/media/" + id + "/%2e%2e%2f%2e%2e%2frun.db",
         "/media/..%2f..%2frun.db/video_0.webm", "/media/" + id + "/program.rv", "/media/" + id + "/video_7.webm",
         "/media/99999/video_0.webm", "/media/" + id + "/video_0.webm/..", "/static/../run.db", "/media/%2e%2e/run.db",
