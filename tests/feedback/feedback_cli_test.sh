@@ -5,16 +5,7 @@
 set -euo pipefail
 rv="$1"; fake="$2"; tmp="$3"
 rm -rf "$tmp"; mkdir -p "$tmp"
-fails=0; passes=0
-expect() {  # expect CODE PATTERN -- command...
-  local want="$1" pattern="$2"; shift 3
-  set +e; out="$("$@" 2>&1)"; code=$?; set -e
-  if [ "$code" != "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
-    echo "FAIL: $* -> exit $code (want $want), output:"; echo "$out" | head -20; fails=$((fails + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../shell/expect.sh"
 command="training.command=['$fake', '{program}', '--env', '{env}', '--steps', '{steps}', '--seed', '{seed}', '--out', '{out}']"
 run="$tmp/run"
 expect 0 'best individual' -- "$rv" evolve examples/presets/judge.toml --run-dir "$run" --plain \
