@@ -10,7 +10,6 @@
 
 #include "rl/dueling_net.h"
 #include "rl/prioritized_replay.h"
-#include "rl/targets.h"
 #include "rl/torch_nets.h"
 
 namespace rv::rl {
@@ -25,13 +24,6 @@ struct DuelingImpl : torch::nn::Module {
     value2 = register_module("value2", torch::nn::Linear(stream, 1));
     adv1 = register_module("adv1", torch::nn::Linear(trunk_width, stream));
     adv2 = register_module("adv2", torch::nn::Linear(stream, actions));
-  }
-
-  torch::Tensor forward(const torch::Tensor& x) {
-    torch::Tensor h = torch::relu(trunk->forward(x));
-    torch::Tensor v = value2->forward(torch::relu(value1->forward(h)));
-    torch::Tensor a = adv2->forward(torch::relu(adv1->forward(h)));
-    return dueling(v, a);
   }
 
   torch::nn::Linear trunk{nullptr}, value1{nullptr}, value2{nullptr}, adv1{nullptr}, adv2{nullptr};
@@ -158,21 +150,17 @@ struct Dqn::Impl {
   }
 
   // Clipped double Q target into `y`: A's greedy action at s', valued by the
-  // smaller of the two targets (rl/targets.h has the same in LibTorch).
-  void bootstrap_targets(int n) {
+  // smaller of the two targets.
+  void bootstrap_targets(std::size_t n) {
     const auto k = static_cast<std::size_t>(shape.actions);
-    std::span<const float> qa = next_pass.forward(pa, next_obs.data(), n);
-    for (int i = 0; i < n; ++i) {
-      auto row = qa.subspan(static_cast<std::size_t>(i) * k, k);
-      greedy[static_cast<std::size_t>(i)] = static_cast<int>(std::max_element(row.begin(), row.end()) - row.begin());
-    }
-    std::span<const float> qt = next_pass.forward(pa_target, next_obs.data(), n);
-    for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = qt[static_cast<std::size_t>(i) * k + static_cast<std::size_t>(greedy[static_cast<std::size_t>(i)])];
-    qt = next_pass.forward(pb_target, next_obs.data(), n);
-    for (int i = 0; i < n; ++i) {
-      auto u = static_cast<std::size_t>(i);
-      float smaller = std::min(y[u], qt[u * k + static_cast<std::size_t>(greedy[u])]);
-      y[u] = rew[u] + static_cast<float>(cfg.gamma) * (1.0f - done[u]) * smaller;
+    std::span<const float> qa = next_pass.forward(pa, next_obs.data(), static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i) greedy[i] = greedy_action(qa.subspan(i * k, k));
+    std::span<const float> qt = next_pass.forward(pa_target, next_obs.data(), static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i) y[i] = qt[i * k + static_cast<std::size_t>(greedy[i])];
+    qt = next_pass.forward(pb_target, next_obs.data(), static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      float qb = qt[i * k + static_cast<std::size_t>(greedy[i])];
+      y[i] = clipped_double_q(rew[i], done[i], static_cast<float>(cfg.gamma), y[i], qb);
     }
   }
 
@@ -180,21 +168,21 @@ struct Dqn::Impl {
   // weighted Huber loss's gradient by Q into `dq`; returns the loss.
   double regress(DuelingBatch& pass, const DuelingParams& p, const std::vector<float>& w,
                  std::vector<float>& dq, std::vector<float>& td_out, double& q_sum) {
-    const int n = static_cast<int>(w.size());
+    const std::size_t n = w.size();
     const auto k = static_cast<std::size_t>(shape.actions);
     const auto delta = static_cast<float>(cfg.huber_delta);
-    std::span<const float> q_all = pass.forward(p, obs.data(), n);
+    std::span<const float> q_all = pass.forward(p, obs.data(), static_cast<int>(n));
     double loss = 0;
-    for (std::size_t i = 0; i < w.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       taken[i] = static_cast<int>(act[i]);
       float q_taken = q_all[i * k + static_cast<std::size_t>(taken[i])];
-      float e = q_taken - y[i], mag = std::abs(e);
+      float e = q_taken - y[i];
       q_sum += q_taken;
       td_out[i] = e;
-      loss += w[i] * (mag < delta ? 0.5f * e * e : delta * (mag - 0.5f * delta));
-      dq[i] = w[i] * (mag < delta ? e : std::copysign(delta, e)) / static_cast<float>(n);
+      loss += w[i] * huber(e, delta);
+      dq[i] = w[i] * huber_derivative(e, delta) / static_cast<float>(n);
     }
-    return loss / n;
+    return loss / static_cast<double>(n);
   }
 
   DqnStats update(double beta, Rng& rng, std::size_t count);
@@ -207,7 +195,7 @@ DqnStats Dqn::Impl::update(double beta, Rng& rng, std::size_t count) {
   PrioritizedSample s = replay.sample(cfg.batch_size, beta, rng);
   replay.buffer().gather(s.indices, obs.data(), act.data(), rew.data(), next_obs.data(), done.data());
   const int n = static_cast<int>(s.indices.size());
-  bootstrap_targets(n);
+  bootstrap_targets(s.indices.size());
   double q_sum = 0, ignored = 0;
   DqnStats st;
   st.loss = regress(a_pass, pa, s.weights, dq_a, td_a, q_sum);

@@ -1,6 +1,7 @@
 #include "rl/dueling_net.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -126,6 +127,21 @@ void DuelingBatch::backward(const DuelingParams& w, std::span<const float> dq, s
   dh = dh.cwiseProduct((h.array() > 0.0f).cast<float>().matrix());
   layer_grads(trunk, s.obs, s.trunk, dh, ConstMap(x_, n, s.obs), g);
 }
+
+int greedy_action(std::span<const float> q) {
+  return static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
+}
+
+float clipped_double_q(float reward, float done, float gamma, float qa_next, float qb_next) {
+  return reward + gamma * (1.0f - done) * std::min(qa_next, qb_next);
+}
+
+float huber(float e, float delta) {
+  float mag = std::abs(e);
+  return mag < delta ? 0.5f * e * e : delta * (mag - 0.5f * delta);
+}
+
+float huber_derivative(float e, float delta) { return std::abs(e) < delta ? e : std::copysign(delta, e); }
 
 // Eigen arrays so the loops vectorise (a scalar std::sqrt keeps GCC from
 // vectorising: it may set errno).

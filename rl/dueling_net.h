@@ -87,6 +87,17 @@ struct AdamConfig {
 void adam_step(std::span<float> param, std::span<const float> grad, std::span<float> m, std::span<float> v,
                long step, const AdamConfig& cfg);
 
+// The scalar pieces of the DQN update, free functions so the tests check
+// them on hand-computed values.
+// Index of the largest value (the first of equals): the greedy action.
+int greedy_action(std::span<const float> q);
+// Clipped double Q target: r + gamma (1 - done) min(QA'(s', a*), QB'(s', a*)).
+float clipped_double_q(float reward, float done, float gamma, float qa_next, float qb_next);
+// Huber loss of a TD error e (e^2 / 2 within delta, linear beyond) and its
+// derivative by e.
+float huber(float e, float delta);
+float huber_derivative(float e, float delta);
+
 // target <- target + tau (source - target), element by element.
 void polyak_arrays(std::span<const float> source, std::span<float> target, float tau);
 

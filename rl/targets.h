@@ -1,6 +1,8 @@
-// The bootstrap targets and losses of SAC and DQN as free functions, so the
-// algorithms use them and the tests check them on hand-computed values.
-// LibTorch header: included by sac.cpp, dqn.cpp and tests/rl only.
+// SAC's bootstrap target as a free function, so the algorithm uses it and
+// the tests check it on hand-computed values, and the dueling aggregation
+// (the LibTorch reference the tests check DQN's Eigen pass against; DQN's
+// own target and loss are in rl/dueling_net.h). LibTorch header: included
+// by sac.cpp and tests/rl only.
 #pragma once
 
 #include <torch/torch.h>
@@ -12,24 +14,6 @@ inline torch::Tensor sac_soft_target(const torch::Tensor& reward, const torch::T
                                      const torch::Tensor& q1_next, const torch::Tensor& q2_next,
                                      const torch::Tensor& alpha, const torch::Tensor& log_prob_next) {
   return reward + (1.0 - done) * gamma * (torch::min(q1_next, q2_next) - alpha * log_prob_next);
-}
-
-// Clipped double Q (discrete): the online network's greedy action at s',
-// valued by the smaller of the two target networks:
-// r + gamma (1 - done) min(QA'(s', a*), QB'(s', a*)), a* = argmax_a QA(s', a).
-inline torch::Tensor clipped_double_q_target(const torch::Tensor& reward, const torch::Tensor& done,
-                                             double gamma, const torch::Tensor& q_online_next,
-                                             const torch::Tensor& qa_target_next,
-                                             const torch::Tensor& qb_target_next) {
-  torch::Tensor greedy = q_online_next.argmax(1, true);
-  torch::Tensor qa = qa_target_next.gather(1, greedy), qb = qb_target_next.gather(1, greedy);
-  return reward + (1.0 - done) * gamma * torch::min(qa, qb);
-}
-
-// Huber loss per element: x^2 / 2 within delta, linear beyond.
-inline torch::Tensor huber(const torch::Tensor& x, double delta) {
-  torch::Tensor a = x.abs();
-  return torch::where(a < delta, 0.5 * x.pow(2), delta * (a - 0.5 * delta));
 }
 
 // Dueling aggregation: Q = V + A - mean(A).

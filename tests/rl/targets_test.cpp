@@ -1,8 +1,10 @@
 // Targets and networks against hand-computed values: SAC's soft target,
-// clipped double Q, Huber, dueling, Polyak averaging, and the Eigen acting
+// DQN's clipped double Q and Huber loss (rl/dueling_net.h), dueling,
+// Polyak averaging, and the Eigen acting
 // path equal to LibTorch's forward pass.
 #include <doctest/doctest.h>
 
+#include "rl/dueling_net.h"
 #include "rl/targets.h"
 #include "rl/torch_nets.h"
 
@@ -26,22 +28,26 @@ TEST_CASE("SAC soft target: r + gamma (1 - d) (min(Q1', Q2') - alpha log pi)") {
 }
 
 TEST_CASE("clipped double Q target uses the online greedy action and the smaller target") {
-  torch::Tensor online = torch::tensor({{1.0f, 5.0f, 2.0f}, {9.0f, 0.0f, 0.0f}});
-  torch::Tensor qa = torch::tensor({{10.0f, 3.0f, 20.0f}, {1.0f, 50.0f, 50.0f}});
-  torch::Tensor qb = torch::tensor({{10.0f, 4.0f, 20.0f}, {-2.0f, 50.0f, 50.0f}});
-  torch::Tensor y = clipped_double_q_target(col({1.0f, 0.5f}), col({0.0f, 0.0f}), 0.99, online, qa, qb);
+  std::vector<float> online0 = {1.0f, 5.0f, 2.0f}, online1 = {9.0f, 0.0f, 0.0f};
+  std::vector<float> qa0 = {10.0f, 3.0f, 20.0f}, qa1 = {1.0f, 50.0f, 50.0f};
+  std::vector<float> qb0 = {10.0f, 4.0f, 20.0f}, qb1 = {-2.0f, 50.0f, 50.0f};
+  int g0 = greedy_action(online0), g1 = greedy_action(online1);
+  CHECK(g0 == 1);
+  CHECK(g1 == 0);
+  CHECK(greedy_action(std::vector<float>{2.0f, 2.0f}) == 0);  // the first of equals
   // row 0: greedy 1 -> min(3, 4) = 3 -> 1 + 0.99 * 3; row 1: greedy 0 -> min(1, -2) = -2
-  CHECK(y[0][0].item<float>() == doctest::Approx(1.0 + 0.99 * 3.0));
-  CHECK(y[1][0].item<float>() == doctest::Approx(0.5 - 0.99 * 2.0));
-  torch::Tensor terminal = clipped_double_q_target(col({1.0f, 0.5f}), col({1.0f, 1.0f}), 0.99, online, qa, qb);
-  CHECK(terminal[1][0].item<float>() == doctest::Approx(0.5));
+  CHECK(clipped_double_q(1.0f, 0.0f, 0.99f, qa0[g0], qb0[g0]) == doctest::Approx(1.0 + 0.99 * 3.0));
+  CHECK(clipped_double_q(0.5f, 0.0f, 0.99f, qa1[g1], qb1[g1]) == doctest::Approx(0.5 - 0.99 * 2.0));
+  CHECK(clipped_double_q(0.5f, 1.0f, 0.99f, qa1[g1], qb1[g1]) == doctest::Approx(0.5));  // terminal
 }
 
 TEST_CASE("Huber, dueling, Polyak") {
-  torch::Tensor h = huber(torch::tensor({0.5f, -2.0f, 3.0f}), 1.0);
-  CHECK(h[0].item<float>() == doctest::Approx(0.125));
-  CHECK(h[1].item<float>() == doctest::Approx(1.5));
-  CHECK(h[2].item<float>() == doctest::Approx(2.5));
+  CHECK(huber(0.5f, 1.0f) == doctest::Approx(0.125));
+  CHECK(huber(-2.0f, 1.0f) == doctest::Approx(1.5));
+  CHECK(huber(3.0f, 1.0f) == doctest::Approx(2.5));
+  CHECK(huber_derivative(0.5f, 1.0f) == doctest::Approx(0.5));
+  CHECK(huber_derivative(-2.0f, 1.0f) == doctest::Approx(-1.0));
+  CHECK(huber_derivative(3.0f, 1.0f) == doctest::Approx(1.0));
   torch::Tensor q = dueling(torch::tensor({{1.0f}}), torch::tensor({{1.0f, 2.0f, 6.0f}}));
   CHECK(q[0][0].item<float>() == doctest::Approx(-1.0));  // 1 + 1 - mean(1, 2, 6)
   CHECK(q[0][2].item<float>() == doctest::Approx(4.0));
