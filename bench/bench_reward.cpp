@@ -142,6 +142,22 @@ Latency compile_latency(const std::string& text, rv::OptLevel level, int count) 
   return {ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * static_cast<double>(ms.size() - 1))]};
 }
 
+// `--compile-only ROUNDS [--level O0|O2]`: nothing but compile latency, for
+// a profiler.
+int compile_only(const std::string& dir, int rounds, const std::string& level) {
+  std::printf("| reward | level | p50 | p95 |\n|---|---|---|---|\n");
+  for (const Reward& rw : kRewards) {
+    std::string text = read(dir + "/" + rw.file + ".rv");
+    for (rv::OptLevel l : {rv::OptLevel::O0, rv::OptLevel::O2}) {
+      const char* name = l == rv::OptLevel::O0 ? "O0" : "O2";
+      if (!level.empty() && level != name) continue;
+      Latency lat = compile_latency(text, l, rounds);
+      std::printf("| %s | %s | %.2f | %.2f |\n", rw.label, name, lat.p50_ms, lat.p95_ms);
+    }
+  }
+  return 0;
+}
+
 std::string cell(const nlohmann::json& py, const std::string& reward, const std::string& key) {
   if (py.is_null() || !py.contains(reward) || !py[reward].contains(key)) return "-";
   return fmt::format("{:.0f}", py[reward][key].get<double>());
@@ -152,10 +168,15 @@ std::string cell(const nlohmann::json& py, const std::string& reward, const std:
 int main(int argc, char** argv) {
   std::string dir = "examples/paper";
   nlohmann::json py;
+  int profile_rounds = 0;
+  std::string profile_level;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::string(argv[i]) == "--python") py = nlohmann::json::parse(read(argv[i + 1]));
     if (std::string(argv[i]) == "--examples") dir = argv[i + 1];
+    if (std::string(argv[i]) == "--compile-only") profile_rounds = std::stoi(argv[i + 1]);
+    if (std::string(argv[i]) == "--level") profile_level = argv[i + 1];
   }
+  if (profile_rounds > 0) return compile_only(dir, profile_rounds, profile_level);
   std::mt19937_64 rng(1);
   std::printf("### ns per call (one environment step)\n\n");
   std::printf("| reward | hand-written C++ -O2 | JIT O2 | JIT O0 | interpreter | Python/numpy | JIT O2 / C++ | Python / JIT O2 |\n");

@@ -59,15 +59,19 @@ class BodyEmitter {
   // `branch_selects`: scalar selects with an expensive arm become branches
   // (the step entry; the batch entry keeps selects so that its loop can be
   // vectorised). Either way both arms mean the same: expressions are pure.
-  BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p, bool branch_selects)
+  // `fast_isel`: only instructions x86 FastISel selects itself (see
+  // plain_unary), so that O0 never falls back to SelectionDAG. A function of
+  // two arguments is the step entry itself, with stride 1.
+  BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p, bool branch_selects,
+              bool fast_isel)
       : m_(m), ctx_(m.getContext()), b_(ctx_), fn_(fn), program_(p), branch_selects_(branch_selects),
-        f64_(llvm::Type::getDoubleTy(ctx_)), i64_(llvm::Type::getInt64Ty(ctx_)),
-        i1_(llvm::Type::getInt1Ty(ctx_)) {
+        fast_isel_(fast_isel), f64_(llvm::Type::getDoubleTy(ctx_)),
+        i64_(llvm::Type::getInt64Ty(ctx_)), i1_(llvm::Type::getInt1Ty(ctx_)) {
     auto* entry = llvm::BasicBlock::Create(ctx_, "entry", fn_);
     b_.SetInsertPoint(entry);
     in_ = fn_->getArg(0);
     out_ = fn_->getArg(1);
-    stride_ = fn_->getArg(2);
+    stride_ = fn_->arg_size() > 2 ? static_cast<Value*>(fn_->getArg(2)) : i64(1);
   }
 
   void emit() {
@@ -87,6 +91,7 @@ class BodyEmitter {
   llvm::Function* fn_;
   const checked::Program& program_;
   bool branch_selects_;
+  bool fast_isel_;
   llvm::Type* f64_;
   llvm::Type* i64_;
   llvm::Type* i1_;
@@ -129,7 +134,32 @@ class BodyEmitter {
   }
   Value* call1(const char* name, Value* x) { return b_.CreateCall(libm(name, 1), {x}); }
   Value* call2(const char* name, Value* x, Value* y) { return b_.CreateCall(libm(name, 2), {x, y}); }
-  Value* intrinsic1(llvm::Intrinsic::ID id, Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
+  Value* intrinsic1(llvm::Intrinsic::ID id, Value* x) {
+    return fast_isel_ ? plain_unary(id, x) : b_.CreateUnaryIntrinsic(id, x);
+  }
+
+  // x86 FastISel (LLVM 16) selects sqrt but not fabs, floor, ceil,
+  // roundeven, copysign, frem or fptosi.sat; one of those sends its whole
+  // block to SelectionDAG, several times slower to compile. The same values
+  // by other means: fabs clears the sign bit, the rounding functions are
+  // glibc's (exact, like the intrinsics).
+  Value* plain_unary(llvm::Intrinsic::ID id, Value* x) {
+    switch (id) {
+      case llvm::Intrinsic::fabs: return from_bits(b_.CreateAnd(bits(x), i64(INT64_MAX)));
+      case llvm::Intrinsic::floor: return call1("floor", x);
+      case llvm::Intrinsic::ceil: return call1("ceil", x);
+      case llvm::Intrinsic::roundeven: return call1("roundeven", x);
+      default: return b_.CreateUnaryIntrinsic(id, x);
+    }
+  }
+  Value* bits(Value* x) { return b_.CreateBitCast(x, i64_); }
+  Value* from_bits(Value* x) { return b_.CreateBitCast(x, f64_); }
+
+  Value* copysign(Value* magnitude, Value* sign) {
+    if (!fast_isel_) return b_.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, magnitude, sign);
+    Value* s = b_.CreateAnd(bits(sign), i64(INT64_MIN));
+    return from_bits(b_.CreateOr(b_.CreateAnd(bits(magnitude), i64(INT64_MAX)), s));
+  }
 
   // for (i = from; i < to; ++i) body(i)
   template <class Body>
@@ -366,7 +396,13 @@ class BodyEmitter {
   }
 
   Value* to_int(Value* x) {  // sem::to_int
-    return b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {x});
+    if (!fast_isel_) return b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {x});
+    // The plain conversion is poison out of range, where a select discards it.
+    Value* big = b_.CreateFCmpOGE(x, f64(9223372036854775808.0));
+    Value* small = b_.CreateFCmpOLT(x, f64(-9223372036854775808.0));
+    Value* r = b_.CreateSelect(big, i64(INT64_MAX), b_.CreateFPToSI(x, i64_));
+    r = b_.CreateSelect(small, i64(INT64_MIN), r);
+    return b_.CreateSelect(is_nan(x), i64(0), r);
   }
 
   Value* arithmetic(const Expr& e) {
@@ -399,10 +435,10 @@ class BodyEmitter {
   }
 
   Value* float_mod(Value* a, Value* c) {  // sem::mod (double)
-    Value* r = b_.CreateFRem(a, c);
+    Value* r = fast_isel_ ? call2("fmod", a, c) : b_.CreateFRem(a, c);
     Value* flip = b_.CreateXor(b_.CreateFCmpOLT(r, f64(0.0)), b_.CreateFCmpOLT(c, f64(0.0)));
     Value* adjusted = b_.CreateSelect(flip, b_.CreateFAdd(r, c), r);
-    Value* zero = b_.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, f64(0.0), c);
+    Value* zero = copysign(f64(0.0), c);
     return b_.CreateSelect(b_.CreateFCmpUNE(r, f64(0.0)), adjusted, zero);
   }
 
@@ -544,15 +580,6 @@ llvm::Function* declare(llvm::Module& m, const std::string& name, std::vector<ll
   return fn;
 }
 
-void emit_step(llvm::Module& m, llvm::Function* body, const std::string& prefix) {
-  llvm::LLVMContext& ctx = m.getContext();
-  llvm::Type* ptr = llvm::PointerType::getUnqual(ctx);
-  llvm::Function* fn = declare(m, prefix + "_step", {ptr, ptr}, false);
-  llvm::IRBuilder<> b(llvm::BasicBlock::Create(ctx, "entry", fn));
-  b.CreateCall(body, {fn->getArg(0), fn->getArg(1), llvm::ConstantInt::get(llvm::Type::getInt64Ty(ctx), 1)});
-  b.CreateRetVoid();
-}
-
 void emit_batch(llvm::Module& m, llvm::Function* body, const std::string& prefix) {
   llvm::LLVMContext& ctx = m.getContext();
   llvm::Type* ptr = llvm::PointerType::getUnqual(ctx);
@@ -580,15 +607,17 @@ void emit_batch(llvm::Module& m, llvm::Function* body, const std::string& prefix
 
 std::unique_ptr<llvm::Module> build_module(const checked::Program& program,
                                            llvm::LLVMContext& context, const std::string& prefix,
-                                           Entry entry) {
+                                           Entry entry, bool fast_isel) {
   auto m = std::make_unique<llvm::Module>(prefix, context);
   llvm::Type* ptr = llvm::PointerType::getUnqual(context);
-  llvm::Function* body = declare(*m, prefix + "_body", {ptr, ptr, llvm::Type::getInt64Ty(context)}, true);
-  body->addFnAttr(llvm::Attribute::AlwaysInline);
-  BodyEmitter(*m, body, program, entry == Entry::Step).emit();
   if (entry == Entry::Step) {
-    emit_step(*m, body, prefix);
+    llvm::Function* step = declare(*m, prefix + "_step", {ptr, ptr}, false);
+    BodyEmitter(*m, step, program, true, fast_isel).emit();
   } else {
+    llvm::Function* body =
+        declare(*m, prefix + "_body", {ptr, ptr, llvm::Type::getInt64Ty(context)}, true);
+    body->addFnAttr(llvm::Attribute::AlwaysInline);
+    BodyEmitter(*m, body, program, false, fast_isel).emit();
     emit_batch(*m, body, prefix);
   }
   std::string errors;

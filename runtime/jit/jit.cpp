@@ -133,11 +133,31 @@ llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector
   return tlii;
 }
 
-// O0 runs no passes at all: the body stays a function of its own that the
-// entry calls (inlining it would cost a quick check more compile time than
-// the call costs it at run time). At O2 the step module is straight-line
-// code: the vectorisers would only cost compile time there; the batch
-// module's loop over environments is what they are for.
+// The step entry's O2 pipeline. The step module is one function with no
+// calls to inline, straight-line code apart from the loops of vector
+// built-ins and the branches of expensive conditionals, so LLVM's whole
+// per-module O2 pipeline (inliner, interprocedural passes, vectorisers)
+// spends most of its time finding nothing; these passes find the rest:
+//   sroa                 locals and accumulators out of stack slots
+//   early-cse            slots read twice, subexpressions written twice
+//   instcombine, simplifycfg
+//   loop(...)            loops over short vectors unrolled, unused ones deleted
+//   sroa                 the stack buffers of vector values, now that the
+//                        loops over them are unrolled
+//   gvn, sccp            redundancy and constants across the branches
+//   instcombine, adce, simplifycfg
+// On the paper's ten programs the step code is as fast as with the whole
+// pipeline (bench_reward's per-call table); compile time drops by about a
+// fifth (docs/performance.md).
+constexpr const char* kStepPipeline =
+    "function(sroa,early-cse,instcombine,simplifycfg,"
+    "loop(loop-rotate,indvars,loop-deletion,loop-unroll-full),"
+    "sroa,gvn,sccp,instcombine,adce,simplifycfg)";
+
+// O0 runs no passes at all (and its IR is built for FastISel, codegen.h).
+// At O2 the step module gets kStepPipeline; the batch module LLVM's
+// per-module O2 pipeline with the vectorisers, which its loop over
+// environments is for.
 void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry entry,
               bool vector_math) {
   if (level == OptLevel::O0) return;
@@ -157,7 +177,12 @@ void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry en
   pb.registerFunctionAnalyses(fam);
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
-  llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+  llvm::ModulePassManager mpm;
+  if (entry == Entry::Step) {
+    if (llvm::Error err = pb.parsePassPipeline(mpm, kStepPipeline)) fail("the step pipeline", std::move(err));
+  } else {
+    mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+  }
   mpm.run(m, mam);
 }
 
@@ -167,7 +192,7 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
                                     const CompileOptions& o) {
   Engine& e = Engine::get();
   llvm::TargetMachine& tm = e.machine(o.opt);
-  std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry);
+  std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
   if (entry == Entry::Batch && o.vector_math && vector_library().wide) {

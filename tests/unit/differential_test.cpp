@@ -144,5 +144,27 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
   }
 }
 
+// O0 must never send a block to SelectionDAG (codegen.h): its IR holds none
+// of the operations x86 FastISel cannot select.
+TEST_CASE("O0 IR uses only what FastISel selects") {
+  const char* unselectable[] = {"@llvm.fabs", "@llvm.floor", "@llvm.ceil", "@llvm.roundeven",
+                                "@llvm.copysign", "@llvm.fptosi.sat", " frem "};
+  int found_at_o2 = 0;
+  for (const Schema& schema : envs::builtin_schemas().all()) {
+    for (uint64_t seed = 0; seed < 60; ++seed) {
+      FrontendResult r = check_generated(schema, seed);
+      REQUIRE(r.ok());
+      std::string o0 = emit_llvm_ir(*r.checked, {OptLevel::O0});
+      std::string o2 = emit_llvm_ir(*r.checked, {OptLevel::O2});
+      for (const char* op : unselectable) {
+        CAPTURE(op);
+        CHECK(o0.find(op) == std::string::npos);
+        found_at_o2 += o2.find(op) != std::string::npos;
+      }
+    }
+  }
+  CHECK(found_at_o2 > 0);  // the programs do use those operations
+}
+
 }  // namespace
 }  // namespace rv::test
