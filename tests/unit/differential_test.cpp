@@ -3,8 +3,8 @@
 // subnormals, huge values, inf and NaN): the per-step path agrees bit for
 // bit at O0 and O2; the batched path agrees within a few ulp (libmvec's
 // vector exp/log/sin/cos differ from scalar libm in the last bits).
-// REVOLVEC_DIFF_PROGRAMS sets the number of programs (default 300, for CI);
-// tools/difftest runs the long campaign.
+// REVOLVEC_DIFF_PROGRAMS sets the number of programs per schema (default
+// 300, for CI); docs/runtime.md gives the command of the long campaign.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
