@@ -124,9 +124,17 @@ struct Latency {
   double p50_ms, p95_ms;
 };
 
+Latency percentiles(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  return {ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * static_cast<double>(ms.size() - 1))]};
+}
+
 // Source text to callable: parse, check, lower, JIT. Each round renames the
 // program, which changes its checked form and so defeats the compile cache.
-Latency compile_latency(const std::string& text, rv::OptLevel level, int count) {
+// `batch_ms`, when given, gets the time of each program's first batched
+// call (one environment), which compiles the batch entry.
+Latency compile_latency(const std::string& text, rv::OptLevel level, int count,
+                        std::vector<double>* batch_ms = nullptr) {
   std::vector<double> ms;
   for (int k = 0; k < count; ++k) {
     auto t0 = Clock::now();
@@ -137,9 +145,14 @@ Latency compile_latency(const std::string& text, rv::OptLevel level, int count) 
     p.name += std::to_string(k) + (level == rv::OptLevel::O0 ? "a" : "b");
     rv::CompiledReward c = rv::compile_reward(p, {level});
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (batch_ms) {
+      std::vector<double> in(c.slot_count(), 0.5), out(c.output_count());
+      auto t1 = Clock::now();
+      c.evaluate_batch(in.data(), out.data(), 1, 1);
+      batch_ms->push_back(std::chrono::duration<double, std::milli>(Clock::now() - t1).count());
+    }
   }
-  std::sort(ms.begin(), ms.end());
-  return {ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * static_cast<double>(ms.size() - 1))]};
+  return percentiles(std::move(ms));
 }
 
 // `--compile-only ROUNDS [--level O0|O2]`: nothing but compile latency, for
@@ -200,9 +213,12 @@ int main(int argc, char** argv) {
                                 per_env_batched(in, o2, 1), per_env_batched(in, o2, 64),
                                 per_env_batched(in, o2, 1024), cell(py, rw.file, "batched_64_ns"),
                                 cell(py, rw.file, "batched_1024_ns"));
-    Latency l0 = compile_latency(text, rv::OptLevel::O0, 60), l2 = compile_latency(text, rv::OptLevel::O2, 60);
-    latency_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", rw.label, l0.p50_ms,
-                                l0.p95_ms, l2.p50_ms, l2.p95_ms);
+    std::vector<double> batch_ms;
+    Latency l0 = compile_latency(text, rv::OptLevel::O0, 60);
+    Latency l2 = compile_latency(text, rv::OptLevel::O2, 60, &batch_ms);
+    Latency lb = percentiles(batch_ms);
+    latency_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", rw.label,
+                                l0.p50_ms, l0.p95_ms, l2.p50_ms, l2.p95_ms, lb.p50_ms, lb.p95_ms);
   }
   std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, libmvec)\n\n");
   std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
@@ -214,6 +230,8 @@ int main(int argc, char** argv) {
     std::printf(" per environment.\n");
   }
   std::printf("\n### compile latency, source text to callable (ms, after the first compile)\n\n");
-  std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 |\n|---|---|---|---|---|\n%s", latency_rows.c_str());
+  std::printf("The step entry; the batch entry is compiled on the first batched call (last two columns, O2).\n\n");
+  std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 | O2 batch entry p50 | p95 |\n"
+              "|---|---|---|---|---|---|---|\n%s", latency_rows.c_str());
   return 0;
 }

@@ -59,8 +59,8 @@ class BodyEmitter {
   // `branch_selects`: scalar selects with an expensive arm become branches
   // (the step entry; the batch entry keeps selects so that its loop can be
   // vectorised). Either way both arms mean the same: expressions are pure.
-  // `fast_isel`: only instructions x86 FastISel selects itself (see
-  // plain_unary), so that O0 never falls back to SelectionDAG. A function of
+  // `fast_isel`: avoid the operations x86 FastISel cannot select (see
+  // plain_unary), for O0 (codegen.h). A function of
   // two arguments is the step entry itself, with stride 1.
   BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p, bool branch_selects,
               bool fast_isel)

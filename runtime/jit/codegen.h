@@ -17,7 +17,9 @@
 // `fast_isel` (for O0, which runs no IR passes) spells the few operations
 // x86 FastISel cannot select (fabs, floor, copysign, frem, saturating
 // conversion, ...) with instructions and libm calls it can, with the same
-// results, so that instruction selection never falls back to SelectionDAG.
+// results, so that none of them sends its block to the SelectionDAG
+// selector. (Calls still do: under the large code model, LLVM's JIT default
+// on x86-64, FastISel lowers no call.)
 #pragma once
 
 #include <memory>

@@ -144,8 +144,8 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
   }
 }
 
-// O0 must never send a block to SelectionDAG (codegen.h): its IR holds none
-// of the operations x86 FastISel cannot select.
+// O0's IR holds none of the operations x86 FastISel cannot select
+// (codegen.h), each of which would send its block to SelectionDAG.
 TEST_CASE("O0 IR uses only what FastISel selects") {
   const char* unselectable[] = {"@llvm.fabs", "@llvm.floor", "@llvm.ceil", "@llvm.roundeven",
                                 "@llvm.copysign", "@llvm.fptosi.sat", " frem "};
