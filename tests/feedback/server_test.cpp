@@ -52,17 +52,20 @@ std::string judgement(int64_t assignment, const std::string& submission, const s
       .dump();
 }
 
+// A fresh evaluator's token for the run in `dir` (the database is closed
+// again before the server opens it).
+std::string invite_one(const std::string& dir) {
+  RunDb db = RunDb::open(RunDir(dir).db_path());
+  return invite_evaluators(db, 1)[0].token;
+}
+
 }  // namespace
 
 TEST_CASE("server: no token or a wrong one is 403, everywhere") {
   TestRun run = make_test_run("server_tokens", 3, 2);
-  std::string judge, admin;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    judge = invite_evaluators(db, 1)[0].token;
-  }
+  std::string judge = invite_one(run.dir);
   Running s(run.dir);
-  admin = s.server.api().admin().token;
+  std::string admin = s.server.api().admin().token;
   httplib::Client c = s.client();
   CHECK(c.Get("/api/pair")->status == 403);
   CHECK(c.Get("/api/pair", bearer("0123456789abcdef0123456789abcdef"))->status == 403);
@@ -81,11 +84,7 @@ TEST_CASE("server: no token or a wrong one is 403, everywhere") {
 
 TEST_CASE("server: malformed JSON, wrong types and unknown ids are 400; nothing is stored") {
   TestRun run = make_test_run("server_bad", 3, 2);
-  std::string token;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    token = invite_evaluators(db, 1)[0].token;
-  }
+  std::string token = invite_one(run.dir);
   Running s(run.dir);
   httplib::Client c = s.client();
   int64_t a = body_of(c.Get("/api/pair", bearer(token)))["assignment"].get<int64_t>();
@@ -111,11 +110,7 @@ TEST_CASE("server: malformed JSON, wrong types and unknown ids are 400; nothing 
 
 TEST_CASE("server: media paths outside the videos are 404; the videos are served") {
   TestRun run = make_test_run("server_media", 2, 1);
-  std::string token;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    token = invite_evaluators(db, 1)[0].token;
-  }
+  std::string token = invite_one(run.dir);
   Running s(run.dir);
   httplib::Client c = s.client();
   std::string id = std::to_string(run.ids[0]);
@@ -140,11 +135,7 @@ TEST_CASE("server: media paths outside the videos are 404; the videos are served
 
 TEST_CASE("server: a body over 64 KiB is 413") {
   TestRun run = make_test_run("server_big", 2, 1);
-  std::string token;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    token = invite_evaluators(db, 1)[0].token;
-  }
+  std::string token = invite_one(run.dir);
   Running s(run.dir);
   httplib::Client c = s.client();
   std::string big = "{\"submission\": \"" + std::string(100 * 1024, 'x') + "\"}";
@@ -203,11 +194,7 @@ TEST_CASE("server: 20 evaluators x 50 judgements at once, each stored exactly on
 
 TEST_CASE("server: the admin closes the round with the run's rating method") {
   TestRun run = make_test_run("server_close", 3, 1, RatingMethod::BradleyTerry);
-  std::string token;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    token = invite_evaluators(db, 1)[0].token;
-  }
+  std::string token = invite_one(run.dir);
   Running s(run.dir);
   std::string admin = s.server.api().admin().token;
   httplib::Client c = s.client();
@@ -230,11 +217,7 @@ TEST_CASE("server: the admin closes the round with the run's rating method") {
 
 TEST_CASE("server: a restarted server shows the same pair again and has lost no judgement") {
   TestRun run = make_test_run("server_restart", 4, 2);
-  std::string token;
-  {
-    RunDb db = RunDb::open(RunDir(run.dir).db_path());
-    token = invite_evaluators(db, 1)[0].token;
-  }
+  std::string token = invite_one(run.dir);
   int64_t pending = 0, a = 0;
   {
     Running s(run.dir);
