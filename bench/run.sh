@@ -30,6 +30,10 @@ else
   "$build/bench/bench_reward"
 fi
 echo
+echo "## The JIT's short O2 step pipelines against LLVM's whole O2 pipeline, on generated programs"
+echo
+"$build/bench/bench_pipeline" 60
+echo
 echo "## Training: updates/s, acting, end-to-end steps/s against a PyTorch reference"
 echo
 if /usr/bin/python3 -c 'import torch, numpy' 2>/dev/null; then

@@ -74,14 +74,22 @@ class BodyEmitter {
     stride_ = fn_->arg_size() > 2 ? static_cast<Value*>(fn_->getArg(2)) : i64(1);
   }
 
-  void emit() {
+  // Emits the body; returns whether any vector operation became a loop.
+  bool emit() {
     locals_.resize(program_.locals.size());
-    for (std::size_t k = 0; k < program_.locals.size(); ++k) define_local(k);
+    std::vector<bool> early = early_locals();
+    for (std::size_t k = 0; k < program_.locals.size(); ++k) {
+      if (early[k]) define_local(k);
+    }
+    for (std::size_t k = 0; k < program_.locals.size(); ++k) {
+      if (!early[k]) define_local(k);
+    }
     store_output(0, scalar(*program_.total));
     for (std::size_t c = 0; c < program_.components.size(); ++c) {
       store_output(1 + c, locals_[program_.components[c].local].scalar);
     }
     b_.CreateRetVoid();
+    return has_loops_;
   }
 
  private:
@@ -100,6 +108,7 @@ class BodyEmitter {
   Value* stride_ = nullptr;
   std::vector<LocalValue> locals_;
   std::unordered_map<const Expr*, Value*> prepared_;  // scalars hoisted out of vector loops
+  bool has_loops_ = false;
 
   // ---------------------------------------------------------------- plumbing
 
@@ -161,9 +170,23 @@ class BodyEmitter {
     return from_bits(b_.CreateOr(b_.CreateAnd(bits(magnitude), i64(INT64_MAX)), s));
   }
 
-  // for (i = from; i < to; ++i) body(i)
-  template <class Body>
-  void for_range(int64_t from, int64_t to, Body body) {
+  // acc = init; for (i = from; i < to; ++i) acc = step(acc, i); returns acc.
+  // Ranges of at most kUnrollLimit iterations (quaternions, positions, the
+  // last few actions) are written out with constant indices, so the step
+  // code of most programs has no loop at all: nothing for O2's loop passes
+  // to do (jit.cpp skips them) and fewer blocks for O0's code generator.
+  // Longer ranges become a loop with the accumulator in a phi. `init` may be
+  // null when there is nothing to carry (`step` then returns null).
+  static constexpr int64_t kUnrollLimit = 8;
+
+  template <class Step>
+  Value* reduce(int64_t from, int64_t to, Value* init, Step step) {
+    if (to - from <= kUnrollLimit) {
+      Value* acc = init;
+      for (int64_t k = from; k < to; ++k) acc = step(acc, i64(k));
+      return acc;
+    }
+    has_loops_ = true;
     llvm::BasicBlock* pre = b_.GetInsertBlock();
     auto* header = llvm::BasicBlock::Create(ctx_, "loop", fn_);
     auto* inner = llvm::BasicBlock::Create(ctx_, "loop.body", fn_);
@@ -172,15 +195,60 @@ class BodyEmitter {
     b_.SetInsertPoint(header);
     llvm::PHINode* i = b_.CreatePHI(i64_, 2, "i");
     i->addIncoming(i64(from), pre);
+    llvm::PHINode* acc = init ? b_.CreatePHI(init->getType(), 2, "acc") : nullptr;
+    if (acc) acc->addIncoming(init, pre);
     b_.CreateCondBr(b_.CreateICmpSLT(i, i64(to)), inner, exit);
     b_.SetInsertPoint(inner);
-    body(static_cast<Value*>(i));
-    i->addIncoming(b_.CreateAdd(i, i64(1)), b_.GetInsertBlock());
+    Value* next = step(static_cast<Value*>(acc), static_cast<Value*>(i));
+    llvm::BasicBlock* latch = b_.GetInsertBlock();
+    i->addIncoming(b_.CreateAdd(i, i64(1)), latch);
+    if (acc) acc->addIncoming(next, latch);
     b_.CreateBr(header);
     b_.SetInsertPoint(exit);
+    return acc;
+  }
+
+  // for (i = from; i < to; ++i) body(i), by the same rule.
+  template <class Body>
+  void for_range(int64_t from, int64_t to, Body body) {
+    reduce(from, to, nullptr, [&](Value*, Value* i) -> Value* {
+      body(i);
+      return nullptr;
+    });
   }
 
   // ---------------------------------------------------------------- locals
+  // The locals to define first: views, and scalars that reduce a vector
+  // (sum, std, norm, ...) and read no local but earlier ones of this kind.
+  // A reduction is a long chain of dependent arithmetic; defined ahead of
+  // the rest, it runs while the processor waits on the libm calls that
+  // follow, instead of holding up the call that needs it (box 13's step:
+  // 21 ns instead of 24). The order is free: expressions are pure and
+  // total, so every order computes the same values.
+  std::vector<bool> early_locals() const {
+    std::vector<bool> early(program_.locals.size(), false);
+    for (std::size_t k = 0; k < early.size(); ++k) {
+      const Expr& v = *program_.locals[k].value;
+      early[k] = (v.type.is_vector() ? is_view(v) : reduces(v)) && reads_only(v, early);
+    }
+    return early;
+  }
+  static bool reduces(const Expr& e) {
+    if (e.op == Op::Call && !e.type.is_vector() && !e.args.empty() && e.args[0]->type.is_vector()) {
+      return true;
+    }
+    for (const checked::ExprPtr& a : e.args) {
+      if (reduces(*a)) return true;
+    }
+    return false;
+  }
+  static bool reads_only(const Expr& e, const std::vector<bool>& defined) {
+    if (e.op == Op::Local && !defined[e.local]) return false;
+    for (const checked::ExprPtr& a : e.args) {
+      if (!reads_only(*a, defined)) return false;
+    }
+    return true;
+  }
 
   void define_local(std::size_t k) {
     const Expr& value = *program_.locals[k].value;
@@ -266,12 +334,8 @@ class BodyEmitter {
   // Left-to-right reduction from element 0 (sem::sum, sem::prod, ...).
   template <class Combine>
   Value* fold(const Expr& v, Combine combine) {
-    Value* acc = entry_alloca(f64_, "acc");
-    b_.CreateStore(element(v, i64(0)), acc);
-    for_range(1, v.type.length, [&](Value* i) {
-      b_.CreateStore(combine(b_.CreateLoad(f64_, acc), element(v, i)), acc);
-    });
-    return b_.CreateLoad(f64_, acc);
+    return reduce(1, v.type.length, element(v, i64(0)),
+                  [&](Value* acc, Value* i) { return combine(acc, element(v, i)); });
   }
 
   Value* reduction(const Expr& call) {
@@ -295,13 +359,10 @@ class BodyEmitter {
 
   // sem::dot: a0*b0 + a1*b1 + ... left to right.
   Value* dot(const Expr& a, const Expr& c) {
-    Value* acc = entry_alloca(f64_, "dot");
-    b_.CreateStore(b_.CreateFMul(element(a, i64(0)), element(c, i64(0))), acc);
-    for_range(1, a.type.length, [&](Value* i) {
-      Value* term = b_.CreateFMul(element(a, i), element(c, i));
-      b_.CreateStore(b_.CreateFAdd(b_.CreateLoad(f64_, acc), term), acc);
+    Value* first = b_.CreateFMul(element(a, i64(0)), element(c, i64(0)));
+    return reduce(1, a.type.length, first, [&](Value* acc, Value* i) {
+      return b_.CreateFAdd(acc, b_.CreateFMul(element(a, i), element(c, i)));
     });
-    return b_.CreateLoad(f64_, acc);
   }
 
   // sem::var: two passes over the vector, which is materialised first unless
@@ -320,14 +381,12 @@ class BodyEmitter {
     }
     Value* n = f64(static_cast<double>(v.type.length));
     Value* m = b_.CreateFDiv(fold(*src, [&](Value* a, Value* x) { return b_.CreateFAdd(a, x); }), n);
-    Value* acc = entry_alloca(f64_, "var");
     Value* d0 = b_.CreateFSub(element(*src, i64(0)), m);
-    b_.CreateStore(b_.CreateFMul(d0, d0), acc);
-    for_range(1, v.type.length, [&](Value* i) {
+    Value* squares = reduce(1, v.type.length, b_.CreateFMul(d0, d0), [&](Value* acc, Value* i) {
       Value* d = b_.CreateFSub(element(*src, i), m);
-      b_.CreateStore(b_.CreateFAdd(b_.CreateLoad(f64_, acc), b_.CreateFMul(d, d)), acc);
+      return b_.CreateFAdd(acc, b_.CreateFMul(d, d));
     });
-    return b_.CreateFDiv(b_.CreateLoad(f64_, acc), n);
+    return b_.CreateFDiv(squares, n);
   }
 
   // ---------------------------------------------------------------- scalars
@@ -605,25 +664,26 @@ void emit_batch(llvm::Module& m, llvm::Function* body, const std::string& prefix
 
 }  // namespace
 
-std::unique_ptr<llvm::Module> build_module(const checked::Program& program,
-                                           llvm::LLVMContext& context, const std::string& prefix,
-                                           Entry entry, bool fast_isel) {
+LoweredModule build_module(const checked::Program& program, llvm::LLVMContext& context,
+                           const std::string& prefix, Entry entry, bool fast_isel) {
   auto m = std::make_unique<llvm::Module>(prefix, context);
+  bool has_loops = false;
   llvm::Type* ptr = llvm::PointerType::getUnqual(context);
   if (entry == Entry::Step) {
     llvm::Function* step = declare(*m, prefix + "_step", {ptr, ptr}, false);
-    BodyEmitter(*m, step, program, true, fast_isel).emit();
+    has_loops = BodyEmitter(*m, step, program, true, fast_isel).emit();
   } else {
     llvm::Function* body =
         declare(*m, prefix + "_body", {ptr, ptr, llvm::Type::getInt64Ty(context)}, true);
     body->addFnAttr(llvm::Attribute::AlwaysInline);
     BodyEmitter(*m, body, program, false, fast_isel).emit();
     emit_batch(*m, body, prefix);
+    has_loops = true;
   }
   std::string errors;
   llvm::raw_string_ostream os(errors);
   if (llvm::verifyModule(*m, &os)) throw std::logic_error("invalid IR for " + prefix + ": " + os.str());
-  return m;
+  return {std::move(m), has_loops};
 }
 
 }  // namespace rv::jit

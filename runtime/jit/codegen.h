@@ -36,8 +36,15 @@ namespace rv::jit {
 
 enum class Entry { Step, Batch };
 
-std::unique_ptr<llvm::Module> build_module(const checked::Program& program,
-                                           llvm::LLVMContext& context, const std::string& prefix,
-                                           Entry entry, bool fast_isel = false);
+struct LoweredModule {
+  std::unique_ptr<llvm::Module> module;
+  // Whether the code has a loop: always for the batch entry; for the step
+  // entry only when a vector operation spans more than a few elements
+  // (shorter ones are written out), and otherwise O2 skips its loop passes.
+  bool has_loops = false;
+};
+
+LoweredModule build_module(const checked::Program& program, llvm::LLVMContext& context,
+                           const std::string& prefix, Entry entry, bool fast_isel = false);
 
 }  // namespace rv::jit

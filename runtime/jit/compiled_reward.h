@@ -28,6 +28,10 @@ struct CompileOptions {
   // Let the batch entry call libmvec's vector exp/log/sin/cos (faster, within
   // a few ulp of libm); the step entry always calls scalar libm.
   bool vector_math = true;
+  // O2 only: run the step entry through LLVM's whole per-module O2 pipeline
+  // instead of jit.cpp's short step pipelines. Slower to compile, and no
+  // faster on the paper's programs; bench_pipeline compares the two.
+  bool whole_pipeline = false;
 };
 
 namespace jit {

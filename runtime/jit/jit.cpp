@@ -3,6 +3,7 @@
 #include <llvm/Analysis/TargetLibraryInfo.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
+#include <llvm/ExecutionEngine/Orc/RTDyldObjectLinkingLayer.h>
 #include <llvm/IR/LegacyPassManager.h>
 #include <llvm/IR/Module.h>
 #include <llvm/Passes/PassBuilder.h>
@@ -18,6 +19,7 @@
 
 #include "runtime/jit/codegen.h"
 #include "runtime/jit/compiled_reward.h"
+#include "runtime/jit/program_memory.h"
 #include "runtime/jit/vector_library.h"
 
 namespace rv {
@@ -58,6 +60,11 @@ llvm::orc::JITTargetMachineBuilder host_machine(OptLevel level) {
       check(llvm::orc::JITTargetMachineBuilder::detectHost(), "detecting the host CPU");
   jtmb.setCodeGenOptLevel(level == OptLevel::O0 ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default);
   jtmb.getOptions().AllowFPOpFusion = llvm::FPOpFusion::Strict;  // never contract into FMA
+  // The small code model with PIC (LLVM's JIT default on x86-64 is the large
+  // model), which is safe because each object gets one mapping
+  // (program_memory.h).
+  jtmb.setCodeModel(llvm::CodeModel::Small);
+  jtmb.setRelocationModel(llvm::Reloc::PIC_);
   return jtmb;
 }
 
@@ -97,9 +104,13 @@ class Engine {
   }
 
   static std::unique_ptr<llvm::orc::LLJIT> make_jit(OptLevel level) {
-    std::unique_ptr<llvm::orc::LLJIT> j = check(
-        llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(host_machine(level)).create(),
-        "creating the JIT");
+    llvm::orc::LLJITBuilder builder;
+    builder.setJITTargetMachineBuilder(host_machine(level));
+    builder.setObjectLinkingLayerCreator([](llvm::orc::ExecutionSession& session, const llvm::Triple&) {
+      auto memory = [] { return std::make_unique<ProgramMemory>(); };
+      return std::make_unique<llvm::orc::RTDyldObjectLinkingLayer>(session, std::move(memory));
+    });
+    std::unique_ptr<llvm::orc::LLJIT> j = check(builder.create(), "creating the JIT");
     char prefix = j->getDataLayout().getGlobalPrefix();
     llvm::orc::JITDylib& lib = j->getMainJITDylib();
     lib.addGenerator(check(llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(prefix),
@@ -133,33 +144,45 @@ llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector
   return tlii;
 }
 
-// The step entry's O2 pipeline. The step module is one function with no
-// calls to inline, straight-line code apart from the loops of vector
-// built-ins and the branches of expensive conditionals, so LLVM's whole
-// per-module O2 pipeline (inliner, interprocedural passes, vectorisers)
-// spends most of its time finding nothing; these passes find the rest:
-//   sroa                 locals and accumulators out of stack slots
+// The step entry's O2 pipelines. The step module is one function with no
+// calls to inline, so LLVM's whole per-module O2 pipeline (inliner,
+// interprocedural passes, several rounds of everything) spends most of its
+// time finding nothing. Most step functions are straight-line code with a
+// few branches (codegen.h writes short vector operations out), and get:
+//   sroa                 locals and vector buffers out of stack slots
 //   early-cse            slots read twice, subexpressions written twice
 //   instcombine, simplifycfg
-//   loop(...)            loops over short vectors unrolled, unused ones deleted
-//   sroa                 the stack buffers of vector values, now that the
-//                        loops over them are unrolled
 //   gvn, sccp            redundancy and constants across the branches
 //   instcombine, adce, simplifycfg
-// On the paper's ten programs the step code is as fast as with the whole
-// pipeline (bench_reward's per-call table); compile time drops by about a
-// fifth (docs/performance.md).
+// A step function with loops (a vector operation longer than that) gets
+// loop passes in the middle:
+//   loop(...)            loops rotated, fully unrolled where short, deleted
+//                        where unused
+//   sroa                 stack buffers of vectors, once those loops are gone
+//   loop-vectorize       element-wise work over long vectors in SIMD
+//                        registers (the same IEEE operations; reductions
+//                        stay in order, so the bits do not change)
+//   loop-unroll          partial unrolling of what is left
+//   sroa, early-cse      buffers written by vector loops and read back at
+//                        constant indices
+// bench_pipeline compares these with the whole pipeline on generated
+// programs: the same speed on geometric mean, for two thirds of the compile
+// time (docs/performance.md).
 constexpr const char* kStepPipeline =
+    "function(sroa,early-cse,instcombine,simplifycfg,gvn,sccp,instcombine,adce,simplifycfg)";
+constexpr const char* kStepLoopPipeline =
     "function(sroa,early-cse,instcombine,simplifycfg,"
     "loop(loop-rotate,indvars,loop-deletion,loop-unroll-full),"
-    "sroa,gvn,sccp,instcombine,adce,simplifycfg)";
+    "sroa,gvn,sccp,instcombine,loop-vectorize,instcombine,simplifycfg,loop-unroll<O2>,"
+    "sroa,early-cse,instcombine,adce,simplifycfg)";
 
 // O0 runs no passes at all (and its IR is built for FastISel, codegen.h).
-// At O2 the step module gets kStepPipeline; the batch module LLVM's
-// per-module O2 pipeline with the vectorisers, which its loop over
+// At O2 the step module gets one of the step pipelines; the batch module
+// LLVM's per-module O2 pipeline with the vectorisers, which its loop over
 // environments is for.
-void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry entry,
-              bool vector_math) {
+void optimise(llvm::Module& m, llvm::TargetMachine& tm, const CompileOptions& o, Entry entry,
+              bool has_loops) {
+  OptLevel level = o.opt;
   if (level == OptLevel::O0) return;
   bool vectorise = entry == Entry::Batch && level == OptLevel::O2;
   llvm::PipelineTuningOptions pto;
@@ -170,7 +193,8 @@ void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry en
   llvm::FunctionAnalysisManager fam;
   llvm::CGSCCAnalysisManager cgam;
   llvm::ModuleAnalysisManager mam;
-  llvm::TargetLibraryInfoImpl tlii = library_info(tm.getTargetTriple(), vector_math);
+  llvm::TargetLibraryInfoImpl tlii =
+      library_info(tm.getTargetTriple(), entry == Entry::Batch && o.vector_math);
   fam.registerPass([&] { return llvm::TargetLibraryAnalysis(tlii); });
   pb.registerModuleAnalyses(mam);
   pb.registerCGSCCAnalyses(cgam);
@@ -178,8 +202,9 @@ void optimise(llvm::Module& m, llvm::TargetMachine& tm, OptLevel level, Entry en
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
   llvm::ModulePassManager mpm;
-  if (entry == Entry::Step) {
-    if (llvm::Error err = pb.parsePassPipeline(mpm, kStepPipeline)) fail("the step pipeline", std::move(err));
+  if (entry == Entry::Step && !o.whole_pipeline) {
+    const char* text = has_loops ? kStepLoopPipeline : kStepPipeline;
+    if (llvm::Error err = pb.parsePassPipeline(mpm, text)) fail("the step pipeline", std::move(err));
   } else {
     mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
   }
@@ -192,7 +217,8 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
                                     const CompileOptions& o) {
   Engine& e = Engine::get();
   llvm::TargetMachine& tm = e.machine(o.opt);
-  std::unique_ptr<llvm::Module> m = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0);
+  LoweredModule lowered = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0);
+  std::unique_ptr<llvm::Module> m = std::move(lowered.module);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
   if (entry == Entry::Batch && o.vector_math && vector_library().wide) {
@@ -200,13 +226,13 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
       if (!f.isDeclaration()) f.addFnAttr("prefer-vector-width", "512");  // 8 environments per step
     }
   }
-  optimise(*m, tm, o.opt, entry, entry == Entry::Batch && o.vector_math);
+  optimise(*m, tm, o, entry, lowered.has_loops);
   return m;
 }
 
 std::string cache_key(const checked::Program& p, const CompileOptions& o) {
-  return std::string(o.opt == OptLevel::O0 ? "O0" : "O2") + (o.vector_math ? " mvec\n" : "\n") +
-         checked::dump(p);
+  return std::string(o.opt == OptLevel::O0 ? "O0" : "O2") + (o.vector_math ? " mvec" : "") +
+         (o.whole_pipeline ? " whole\n" : "\n") + checked::dump(p);
 }
 
 // Compiles one entry of a program into the block's resource tracker.

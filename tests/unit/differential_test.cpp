@@ -168,3 +168,45 @@ TEST_CASE("O0 IR uses only what FastISel selects") {
 
 }  // namespace
 }  // namespace rv::test
+
+namespace rv::test {
+namespace {
+
+// The JIT compiles for the small code model with PIC (jit.cpp,
+// program_memory.h): constants and libm are reached PC-relatively, never
+// through 64-bit absolute addresses.
+TEST_CASE("JIT code uses the small code model") {
+  FrontendResult r = check("reward r for driving(speed: float) {\n"
+                           "    component c = exp(speed * 0.37) + floor(speed / 3.0)\n}\n");
+  REQUIRE(r.ok());
+  for (OptLevel level : {OptLevel::O0, OptLevel::O2}) {
+    std::string assembly = emit_assembly(*r.checked, {level});
+    CAPTURE(assembly);
+    CHECK(assembly.find("exp@PLT") != std::string::npos);
+    CHECK(assembly.find("(%rip)") != std::string::npos);
+    CHECK(assembly.find("$.LCPI") == std::string::npos);  // a constant's absolute address
+    CHECK(assembly.find("$exp") == std::string::npos);    // a function's absolute address
+  }
+}
+
+// Vector operations over a few elements become straight-line code (no loop
+// for O2's loop passes, fewer blocks at O0); long ones stay loops.
+TEST_CASE("short vector operations are written out, long ones loop") {
+  auto step_ir = [](const std::string& text) {
+    FrontendResult r = check(text);
+    REQUIRE(r.ok());
+    std::string ir = emit_llvm_ir(*r.checked, {OptLevel::O0});
+    return ir.substr(0, ir.find("_batch("));
+  };
+  std::string short_ops = step_ir(
+      "reward r for driving(action_list: float[4]) {\n"
+      "    component c = std(action_list) + sum(action_list * 2) + max(action_list)\n}\n");
+  std::string long_ops = step_ir(
+      "reward r for humanoid(observation: float[376]) {\n"
+      "    component c = sum(observation[0:100])\n}\n");
+  CHECK(short_ops.find("\nloop:") == std::string::npos);
+  CHECK(long_ops.find("\nloop:") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace rv::test
