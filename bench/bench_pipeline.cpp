@@ -5,18 +5,24 @@
 // (compiler/generate), so they hold every built-in, long and short
 // vectors, slices and branches, not only the shapes of the paper's rewards.
 //
-// For each program: both compiles, then ns per call of each, measured in
-// alternation so that both see the same machine load. Prints the geometric
-// mean and the extremes of the per-call ratio, the programs more than 15%
-// apart, and the compile-time medians.
+// The paper's programs (examples/paper) are compared the same way, in a
+// table of their own.
 //
-//   build/bench/bench_pipeline [PROGRAMS_PER_SCHEMA]   (default 60)
+// For each program: five compiles of each kind, alternating, then ns per
+// call of each, measured in alternation so that both see the same machine
+// load. Prints the geometric mean and the extremes of the per-call ratio,
+// the programs more than 15% apart, and the compile-time medians.
+//
+//   build/bench/bench_pipeline [PROGRAMS_PER_SCHEMA [EXAMPLES_DIR]]   (60, examples/paper)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -73,12 +79,21 @@ void compare(const rv::checked::Program& program, const Inputs& in, const char* 
   rv::CompileOptions whole;
   whole.whole_pipeline = true;
   int loops = has_loops(program) ? 1 : 0;
-  auto t0 = Clock::now();
+  std::vector<double> short_ms, whole_ms;
+  for (int k = 0; k < 5; ++k) {  // distinct names each time: no cache hits
+    a.name += "x";
+    b.name += "x";
+    auto t0 = Clock::now();
+    rv::CompiledReward first = rv::compile_reward(a);
+    short_ms.push_back(ms_since(t0));  // before `first` frees its code
+    t0 = Clock::now();
+    rv::CompiledReward second = rv::compile_reward(b, whole);
+    whole_ms.push_back(ms_since(t0));
+  }
+  t.short_ms[loops].push_back(median(short_ms));
+  t.whole_ms[loops].push_back(median(whole_ms));
   rv::CompiledReward s = rv::compile_reward(a);
-  t.short_ms[loops].push_back(ms_since(t0));
-  t0 = Clock::now();
   rv::CompiledReward w = rv::compile_reward(b, whole);
-  t.whole_ms[loops].push_back(ms_since(t0));
   double ns_short = 0, ns_whole = 0;
   for (int round = 0; round < 3; ++round) {
     ns_short += ns_per_call(s, in);
@@ -91,30 +106,7 @@ void compare(const rv::checked::Program& program, const Inputs& in, const char* 
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int per_schema = argc > 1 ? std::max(1, std::atoi(argv[1])) : 60;
-  Totals t;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> value(-2.0, 2.0);
-  std::printf("Programs more than 15%% apart:\n\n| program | short ns | whole ns | short / whole |\n|---|---|---|---|\n");
-  for (const char* env : {"driving", "humanoid", "door"}) {
-    const rv::Schema& schema = *rv::envs::builtin_schemas().find(env);
-    for (int seed = 1; seed <= per_schema; ++seed) {
-      std::string text = rv::syntax::print_program(rv::random_program(schema, seed));
-      rv::FrontendOptions fo;
-      fo.lint = false;
-      rv::FrontendResult r = rv::check_text("generated.rv", text, rv::envs::builtin_schemas(), fo);
-      if (!r.ok()) continue;  // the generator promises clean programs; a test holds it to that
-      Inputs in(256, std::vector<double>(r.checked->slot_count));
-      for (std::vector<double>& row : in) {
-        for (double& x : row) x = value(rng);
-      }
-      std::string label = std::string(env) + " seed " + std::to_string(seed);
-      compare(*r.checked, in, label.c_str(), t);
-    }
-  }
+void print_totals(Totals& t) {
   double log_sum = 0;
   for (double r : t.ratios) log_sum += std::log(r);
   std::sort(t.ratios.begin(), t.ratios.end());
@@ -129,5 +121,63 @@ int main(int argc, char** argv) {
     std::printf("| %s | %zu | %.2f | %.2f |\n", kinds[k], t.short_ms[k].size(), median(t.short_ms[k]),
                 median(t.whole_ms[k]));
   }
+}
+
+Inputs random_inputs(uint32_t slots, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  Inputs in(256, std::vector<double>(slots));
+  for (std::vector<double>& row : in) {
+    for (double& x : row) x = value(rng);
+  }
+  return in;
+}
+
+void generated(int per_schema, std::mt19937_64& rng) {
+  Totals t;
+  std::printf("## Generated programs\n\nMore than 15%% apart:\n\n"
+              "| program | short ns | whole ns | short / whole |\n|---|---|---|---|\n");
+  for (const char* env : {"driving", "humanoid", "door"}) {
+    const rv::Schema& schema = *rv::envs::builtin_schemas().find(env);
+    for (int seed = 1; seed <= per_schema; ++seed) {
+      std::string text = rv::syntax::print_program(rv::random_program(schema, seed));
+      rv::FrontendOptions fo;
+      fo.lint = false;
+      rv::FrontendResult r = rv::check_text("generated.rv", text, rv::envs::builtin_schemas(), fo);
+      if (!r.ok()) continue;  // the generator promises clean programs; a test holds it to that
+      std::string label = std::string(env) + " seed " + std::to_string(seed);
+      compare(*r.checked, random_inputs(r.checked->slot_count, rng), label.c_str(), t);
+    }
+  }
+  print_totals(t);
+}
+
+void paper(const std::string& dir, std::mt19937_64& rng) {
+  Totals t;
+  std::printf("\n## The paper's programs (%s)\n\nMore than 15%% apart:\n\n"
+              "| program | short ns | whole ns | short / whole |\n|---|---|---|---|\n", dir.c_str());
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".rv") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& file : files) {
+    std::ifstream stream(file);
+    std::stringstream text;
+    text << stream.rdbuf();
+    rv::FrontendResult r = rv::check_text(file.filename().string(), text.str(), rv::envs::builtin_schemas());
+    if (!r.ok()) continue;
+    compare(*r.checked, random_inputs(r.checked->slot_count, rng), file.stem().c_str(), t);
+  }
+  print_totals(t);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int per_schema = argc > 1 ? std::max(1, std::atoi(argv[1])) : 60;
+  std::string examples = argc > 2 ? argv[2] : "examples/paper";
+  std::mt19937_64 rng(7);
+  generated(per_schema, rng);
+  paper(examples, rng);
   return 0;
 }

@@ -165,9 +165,9 @@ llvm::TargetLibraryInfoImpl library_info(const llvm::Triple& triple, bool vector
 //   loop-unroll          partial unrolling of what is left
 //   sroa, early-cse      buffers written by vector loops and read back at
 //                        constant indices
-// bench_pipeline compares these with the whole pipeline on generated
-// programs: the same speed on geometric mean, for two thirds of the compile
-// time (docs/performance.md).
+// bench_pipeline compares these with the whole pipeline on generated and
+// on the paper's programs: as fast per call or faster, in 14-18% less
+// compile time (docs/performance.md).
 constexpr const char* kStepPipeline =
     "function(sroa,early-cse,instcombine,simplifycfg,gvn,sccp,instcombine,adce,simplifycfg)";
 constexpr const char* kStepLoopPipeline =

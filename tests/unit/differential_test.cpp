@@ -2,7 +2,9 @@
 // random well-typed programs and random inputs (including 0, -0,
 // subnormals, huge values, inf and NaN): the per-step path agrees bit for
 // bit at O0 and O2; the batched path agrees within a few ulp (libmvec's
-// vector exp/log/sin/cos differ from scalar libm in the last bits).
+// vector exp/log/sin/cos differ from scalar libm in the last bits). Also
+// the shape of the code: O0 IR that FastISel selects, the small code
+// model, short vector operations written out.
 // REVOLVEC_DIFF_PROGRAMS sets the number of programs per schema (default
 // 300, for CI); docs/runtime.md gives the command of the long campaign.
 #include <doctest/doctest.h>
@@ -165,12 +167,6 @@ TEST_CASE("O0 IR uses only what FastISel selects") {
   }
   CHECK(found_at_o2 > 0);  // the programs do use those operations
 }
-
-}  // namespace
-}  // namespace rv::test
-
-namespace rv::test {
-namespace {
 
 // The JIT compiles for the small code model with PIC (jit.cpp,
 // program_memory.h): constants and libm are reached PC-relatively, never
