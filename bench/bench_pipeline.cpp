@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -80,24 +81,25 @@ void compare(const rv::checked::Program& program, const Inputs& in, const char* 
   whole.whole_pipeline = true;
   int loops = has_loops(program) ? 1 : 0;
   std::vector<double> short_ms, whole_ms;
+  std::optional<rv::CompiledReward> s, w;  // the last compile of each kind, timed per call below
   for (int k = 0; k < 5; ++k) {  // distinct names each time: no cache hits
     a.name += "x";
     b.name += "x";
+    s.reset();  // the previous code is freed outside the timings
+    w.reset();
     auto t0 = Clock::now();
-    rv::CompiledReward first = rv::compile_reward(a);
-    short_ms.push_back(ms_since(t0));  // before `first` frees its code
+    s.emplace(rv::compile_reward(a));
+    short_ms.push_back(ms_since(t0));
     t0 = Clock::now();
-    rv::CompiledReward second = rv::compile_reward(b, whole);
+    w.emplace(rv::compile_reward(b, whole));
     whole_ms.push_back(ms_since(t0));
   }
   t.short_ms[loops].push_back(median(short_ms));
   t.whole_ms[loops].push_back(median(whole_ms));
-  rv::CompiledReward s = rv::compile_reward(a);
-  rv::CompiledReward w = rv::compile_reward(b, whole);
   double ns_short = 0, ns_whole = 0;
   for (int round = 0; round < 3; ++round) {
-    ns_short += ns_per_call(s, in);
-    ns_whole += ns_per_call(w, in);
+    ns_short += ns_per_call(*s, in);
+    ns_whole += ns_per_call(*w, in);
   }
   double ratio = ns_short / ns_whole;
   t.ratios.push_back(ratio);

@@ -182,9 +182,8 @@ constexpr const char* kStepLoopPipeline =
 // environments is for.
 void optimise(llvm::Module& m, llvm::TargetMachine& tm, const CompileOptions& o, Entry entry,
               bool has_loops) {
-  OptLevel level = o.opt;
-  if (level == OptLevel::O0) return;
-  bool vectorise = entry == Entry::Batch && level == OptLevel::O2;
+  if (o.opt == OptLevel::O0) return;
+  bool vectorise = entry == Entry::Batch;
   llvm::PipelineTuningOptions pto;
   pto.LoopVectorization = vectorise;
   pto.SLPVectorization = vectorise;
