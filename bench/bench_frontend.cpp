@@ -29,6 +29,11 @@ Stats summarise(std::vector<double> us) {
 
 std::string read(const std::string& path) {
   std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "bench: cannot read %s (run from the repository root, or pass the examples folder)\n",
+                 path.c_str());
+    std::exit(2);
+  }
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

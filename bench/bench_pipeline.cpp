@@ -178,6 +178,10 @@ void paper(const std::string& dir, std::mt19937_64& rng) {
 int main(int argc, char** argv) {
   int per_schema = argc > 1 ? std::max(1, std::atoi(argv[1])) : 60;
   std::string examples = argc > 2 ? argv[2] : "examples/paper";
+  if (!std::filesystem::is_directory(examples)) {
+    std::fprintf(stderr, "bench_pipeline: no folder %s (run from the repository root, or pass it)\n", examples.c_str());
+    return 2;
+  }
   std::mt19937_64 rng(7);
   generated(per_schema, rng);
   paper(examples, rng);

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -15,6 +17,7 @@
 
 #include "bench/handwritten_rewards.h"
 #include "bench/mvec_floor.h"
+#include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
@@ -36,11 +39,26 @@ const Reward kRewards[] = {
     {"box17_revolve_door", "door (box 17)", rv::bench::box17_handwritten},
 };
 
+// Benchmarks read their programs from the source tree; a missing file or a
+// program that does not check ends the run with the reason, not a crash.
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "bench_reward: %s\n", message.c_str());
+  std::exit(2);
+}
+
 std::string read(const std::string& path) {
   std::ifstream in(path);
+  if (!in) fail("cannot read " + path + " (run from the repository root, or pass --examples DIR)");
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+rv::checked::Program checked(const std::string& name, const std::string& text, const rv::FrontendOptions& fo = {}) {
+  rv::FrontendResult r = rv::check_text(name, text, rv::envs::builtin_schemas(), fo);
+  if (!r.checked || !r.ok())
+    fail(name + " does not check:\n" + rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, name));
+  return std::move(*r.checked);
 }
 
 // 1024 plausible states of the environment (values as the simulators produce).
@@ -140,8 +158,7 @@ Latency compile_latency(const std::string& text, rv::OptLevel level, int count,
     auto t0 = Clock::now();
     rv::FrontendOptions fo;
     fo.lint = false;
-    rv::FrontendResult r = rv::check_text("b.rv", text, rv::envs::builtin_schemas(), fo);
-    rv::checked::Program p = std::move(*r.checked);
+    rv::checked::Program p = checked("b.rv", text, fo);
     p.name += std::to_string(k) + (level == rv::OptLevel::O0 ? "a" : "b");
     rv::CompiledReward c = rv::compile_reward(p, {level});
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -197,8 +214,7 @@ int main(int argc, char** argv) {
   std::string batched_rows, latency_rows;
   for (const Reward& rw : kRewards) {
     std::string text = read(dir + "/" + rw.file + ".rv");
-    rv::FrontendResult r = rv::check_text(rw.file, text, rv::envs::builtin_schemas());
-    const rv::checked::Program& p = *r.checked;
+    const rv::checked::Program p = checked(rw.file, text);
     auto in = inputs(*rv::envs::builtin_schemas().find(p.env), rng);
     rv::CompiledReward o2 = rv::compile_reward(p, {rv::OptLevel::O2});
     rv::CompiledReward o0 = rv::compile_reward(p, {rv::OptLevel::O0});
