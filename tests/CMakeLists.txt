@@ -15,11 +15,13 @@ add_executable(rv_tests
   unit/differential_test.cpp
   unit/paper_rewards_test.cpp
   unit/program_memory_test.cpp
+  unit/object_compiler_test.cpp
   unit/runtime_test.cpp)
 target_link_libraries(rv_tests PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json doctest::doctest)
 target_compile_definitions(rv_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_tests)
-# program_memory_test includes the JIT's memory manager, an LLVM class.
+# program_memory_test and object_compiler_test include JIT parts that are
+# LLVM classes.
 find_package(LLVM 16 REQUIRED CONFIG)
 target_include_directories(rv_tests SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 target_link_libraries(rv_tests PRIVATE LLVM)

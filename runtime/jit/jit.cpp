@@ -19,6 +19,7 @@
 
 #include "runtime/jit/codegen.h"
 #include "runtime/jit/compiled_reward.h"
+#include "runtime/jit/object_compiler.h"
 #include "runtime/jit/program_memory.h"
 #include "runtime/jit/vector_library.h"
 
@@ -55,17 +56,8 @@ T check(llvm::Expected<T> value, const std::string& what) {
   return std::move(*value);
 }
 
-llvm::orc::JITTargetMachineBuilder host_machine(OptLevel level) {
-  llvm::orc::JITTargetMachineBuilder jtmb =
-      check(llvm::orc::JITTargetMachineBuilder::detectHost(), "detecting the host CPU");
-  jtmb.setCodeGenOptLevel(level == OptLevel::O0 ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default);
-  jtmb.getOptions().AllowFPOpFusion = llvm::FPOpFusion::Strict;  // never contract into FMA
-  // The small code model with PIC (LLVM's JIT default on x86-64 is the large
-  // model), which is safe because each object gets one mapping
-  // (program_memory.h).
-  jtmb.setCodeModel(llvm::CodeModel::Small);
-  jtmb.setRelocationModel(llvm::Reloc::PIC_);
-  return jtmb;
+llvm::orc::JITTargetMachineBuilder machine_for(OptLevel level) {
+  return host_machine(level == OptLevel::O0 ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default);
 }
 
 // One JIT per optimisation level, created on first use; all compiles are
@@ -90,7 +82,7 @@ class Engine {
 
   llvm::TargetMachine& machine(OptLevel level) {
     std::unique_ptr<llvm::TargetMachine>& slot = machines_[level == OptLevel::O0 ? 0 : 1];
-    if (!slot) slot = check(host_machine(level).createTargetMachine(), "creating a target machine");
+    if (!slot) slot = check(machine_for(level).createTargetMachine(), "creating a target machine");
     return *slot;
   }
 
@@ -105,7 +97,8 @@ class Engine {
 
   static std::unique_ptr<llvm::orc::LLJIT> make_jit(OptLevel level) {
     llvm::orc::LLJITBuilder builder;
-    builder.setJITTargetMachineBuilder(host_machine(level));
+    builder.setJITTargetMachineBuilder(machine_for(level));
+    builder.setCompileFunctionCreator(make_object_compiler);
     builder.setObjectLinkingLayerCreator([](llvm::orc::ExecutionSession& session, const llvm::Triple&) {
       auto memory = [] { return std::make_unique<ProgramMemory>(); };
       return std::make_unique<llvm::orc::RTDyldObjectLinkingLayer>(session, std::move(memory));
