@@ -15,11 +15,32 @@ namespace {
 using RP = rvgen::RewardParser;
 using namespace syntax;
 
+// A token's width in code points, from its character indices (its text
+// would be converted from UTF-32 and copied on every call); EOF's is that
+// of its text `<EOF>`.
+uint32_t token_width(const antlr4::Token* t) {
+  if (t->getType() == antlr4::Token::EOF) return static_cast<uint32_t>(utf8_length(t->getText()));
+  return static_cast<uint32_t>(t->getStopIndex() - t->getStartIndex() + 1);
+}
+
 SourceSpan token_span(const antlr4::Token* t) {
   auto line = static_cast<uint32_t>(t->getLine());
   auto col = static_cast<uint32_t>(t->getCharPositionInLine()) + 1;
-  auto len = static_cast<uint32_t>(utf8_length(t->getText()));
-  return SourceSpan{line, col, line, col + std::max<uint32_t>(len, 1)};
+  return SourceSpan{line, col, line, col + std::max<uint32_t>(token_width(t), 1)};
+}
+
+// The builder runs only on trees without syntax errors, whose children are
+// in the order their rule gives. The expression rules reach them by
+// position: ANTLR's generated accessors search the children with a
+// dynamic_cast per child on every call, which was a quarter of the parse
+// time of the paper's programs.
+template <class Rule>
+Rule* rule_at(antlr4::ParserRuleContext* ctx, std::size_t i) {
+  return static_cast<Rule*>(ctx->children[i]);
+}
+
+antlr4::Token* token_at(antlr4::ParserRuleContext* ctx, std::size_t i) {
+  return static_cast<antlr4::tree::TerminalNode*>(ctx->children[i])->getSymbol();
 }
 
 SourceSpan ctx_span(antlr4::ParserRuleContext* ctx) {
@@ -267,10 +288,10 @@ class AstBuilder {
   /// expr : IF expr THEN expr (ELIF expr THEN expr)* ELSE expr   # ifExpr
   ///      | orExpr (IF orExpr ELSE expr)?                        # plainExpr
   ExprPtr expr(RP::ExprContext* ctx) {
-    if (auto* c = dynamic_cast<RP::IfExprContext*>(ctx)) return if_expr(c);
+    if (ctx->getStart()->getType() == RP::IF) return if_expr(static_cast<RP::IfExprContext*>(ctx));
     auto* p = static_cast<RP::PlainExprContext*>(ctx);
-    ExprPtr value = or_expr(p->orExpr(0));
-    if (!p->IF()) return value;
+    ExprPtr value = or_expr(rule_at<RP::OrExprContext>(p, 0));
+    if (p->children.size() == 1) return value;
     Conditional c;
     c.conditions.push_back(or_expr(p->orExpr(1)));
     c.values.push_back(std::move(value));
@@ -301,23 +322,17 @@ class AstBuilder {
     return make(ctx_span(ctx), std::move(c));
   }
 
-  // Folds `first (op next)*` left to right; `op_of` maps a terminal to a BinaryOp.
+  // Folds `first (op next)*` left to right (operands at the even
+  // positions, operator tokens between them); `op_of` maps a token to a
+  // BinaryOp.
   template <class Operand, class Build, class OpOf>
   ExprPtr fold_left(antlr4::ParserRuleContext* ctx, Build build, OpOf op_of) {
-    ExprPtr acc;
-    std::optional<BinaryOp> pending;
-    for (antlr4::tree::ParseTree* child : ctx->children) {
-      if (auto* operand = dynamic_cast<Operand*>(child)) {
-        ExprPtr rhs = build(operand);
-        if (!acc) {
-          acc = std::move(rhs);
-        } else {
-          SourceSpan span = SourceSpan::cover(acc->span, rhs->span);
-          acc = make(span, Binary{*pending, std::move(acc), std::move(rhs)});
-        }
-      } else if (auto* term = dynamic_cast<antlr4::tree::TerminalNode*>(child)) {
-        pending = op_of(term->getSymbol());
-      }
+    ExprPtr acc = build(rule_at<Operand>(ctx, 0));
+    for (std::size_t i = 2; i < ctx->children.size(); i += 2) {
+      BinaryOp op = op_of(token_at(ctx, i - 1));
+      ExprPtr rhs = build(rule_at<Operand>(ctx, i));
+      SourceSpan span = SourceSpan::cover(acc->span, rhs->span);
+      acc = make(span, Binary{op, std::move(acc), std::move(rhs)});
     }
     return acc;
   }
@@ -346,21 +361,22 @@ class AstBuilder {
 
   /// notExpr : (NOT | C_NOT) notExpr | comparison ;
   ExprPtr not_expr(RP::NotExprContext* ctx) {
-    if (RP::ComparisonContext* c = ctx->comparison()) return comparison(c);
-    if (antlr4::tree::TerminalNode* bang = ctx->C_NOT()) {
-      diags_.error("RV0105", token_span(bang->getSymbol()), "`!` is not an operator here")
-          .suggest("not ", "write `not`");
+    if (ctx->children.size() == 1) return comparison(rule_at<RP::ComparisonContext>(ctx, 0));
+    antlr4::Token* op = token_at(ctx, 0);
+    if (op->getType() == RP::C_NOT) {
+      diags_.error("RV0105", token_span(op), "`!` is not an operator here").suggest("not ", "write `not`");
     }
-    return make(ctx_span(ctx), Unary{UnaryOp::Not, not_expr(ctx->notExpr())});
+    return make(ctx_span(ctx), Unary{UnaryOp::Not, not_expr(rule_at<RP::NotExprContext>(ctx, 1))});
   }
 
   /// comparison : additive (compareOp additive)* ;
   ExprPtr comparison(RP::ComparisonContext* ctx) {
-    std::vector<RP::AdditiveContext*> parts = ctx->additive();
-    if (parts.size() == 1) return additive(parts[0]);
+    if (ctx->children.size() == 1) return additive(rule_at<RP::AdditiveContext>(ctx, 0));
     Compare c;
-    for (RP::AdditiveContext* a : parts) c.operands.push_back(additive(a));
-    for (RP::CompareOpContext* op : ctx->compareOp()) c.ops.push_back(compare_op(op));
+    for (std::size_t i = 0; i < ctx->children.size(); i += 2) {
+      c.operands.push_back(additive(rule_at<RP::AdditiveContext>(ctx, i)));
+      if (i + 1 < ctx->children.size()) c.ops.push_back(compare_op(rule_at<RP::CompareOpContext>(ctx, i + 1)));
+    }
     return make(ctx_span(ctx), std::move(c));
   }
 
@@ -398,67 +414,67 @@ class AstBuilder {
 
   /// unary : (MINUS | PLUS) unary | power ;
   ExprPtr unary(RP::UnaryContext* ctx) {
-    if (RP::PowerContext* p = ctx->power()) return power(p);
-    UnaryOp op = ctx->MINUS() ? UnaryOp::Neg : UnaryOp::Plus;
-    return make(ctx_span(ctx), Unary{op, unary(ctx->unary())});
+    if (ctx->children.size() == 1) return power(rule_at<RP::PowerContext>(ctx, 0));
+    UnaryOp op = token_at(ctx, 0)->getType() == RP::MINUS ? UnaryOp::Neg : UnaryOp::Plus;
+    return make(ctx_span(ctx), Unary{op, unary(rule_at<RP::UnaryContext>(ctx, 1))});
   }
 
   /// power : postfix ((POW | CARET) unary)? ;
   ExprPtr power(RP::PowerContext* ctx) {
-    ExprPtr base = postfix(ctx->postfix());
-    if (!ctx->unary()) return base;
-    if (antlr4::tree::TerminalNode* caret = ctx->CARET()) {
-      diags_.error("RV0105", token_span(caret->getSymbol()), "`^` is not an operator here")
-          .suggest("**", "write `**` for a power");
+    ExprPtr base = postfix(rule_at<RP::PostfixContext>(ctx, 0));
+    if (ctx->children.size() == 1) return base;
+    antlr4::Token* op = token_at(ctx, 1);
+    if (op->getType() == RP::CARET) {
+      diags_.error("RV0105", token_span(op), "`^` is not an operator here").suggest("**", "write `**` for a power");
     }
-    ExprPtr exponent = unary(ctx->unary());
+    ExprPtr exponent = unary(rule_at<RP::UnaryContext>(ctx, 2));
     return make(ctx_span(ctx), Binary{BinaryOp::Pow, std::move(base), std::move(exponent)});
   }
 
   /// postfix : primary (LBRACKET subscript RBRACKET)* ;
   /// subscript : expr # indexSubscript | lo=expr? COLON hi=expr? # sliceSubscript ;
   ExprPtr postfix(RP::PostfixContext* ctx) {
-    ExprPtr acc = primary(ctx->primary());
-    std::vector<antlr4::tree::TerminalNode*> closers = ctx->RBRACKET();
-    std::vector<RP::SubscriptContext*> subs = ctx->subscript();
-    for (std::size_t i = 0; i < subs.size(); ++i) {
-      SourceSpan span = SourceSpan::cover(acc->span, token_span(closers[i]->getSymbol()));
-      if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(subs[i])) {
+    ExprPtr acc = primary(rule_at<RP::PrimaryContext>(ctx, 0));
+    for (std::size_t i = 1; i + 2 < ctx->children.size(); i += 3) {  // [ subscript ]
+      SourceSpan span = SourceSpan::cover(acc->span, token_span(token_at(ctx, i + 2)));
+      auto* sub = rule_at<RP::SubscriptContext>(ctx, i + 1);
+      if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
         ExprPtr lo = s->lo ? expr(s->lo) : nullptr;
         ExprPtr hi = s->hi ? expr(s->hi) : nullptr;
         acc = make(span, Slice{std::move(acc), std::move(lo), std::move(hi)});
       } else {
-        auto* x = static_cast<RP::IndexSubscriptContext*>(subs[i]);
+        auto* x = static_cast<RP::IndexSubscriptContext*>(sub);
         acc = make(span, Index{std::move(acc), expr(x->expr())});
       }
     }
     return acc;
   }
 
+  // The alternative is told by the first token: each starts differently.
   ExprPtr primary(RP::PrimaryContext* ctx) {
     SourceSpan span = ctx_span(ctx);
-    if (auto* n = dynamic_cast<RP::IntLiteralContext*>(ctx)) return int_literal(n, span);
-    if (auto* n = dynamic_cast<RP::FloatLiteralContext*>(ctx)) return float_literal(n, span);
-    if (auto* n = dynamic_cast<RP::BadNumberContext*>(ctx)) return bad_number(n, span);
-    if (dynamic_cast<RP::StringLiteralContext*>(ctx)) {
-      diags_.error("RV0110", span, "there are no strings in reward programs")
-          .help("a dictionary of reward terms is written as components: `component NAME = ...`");
-      return make(span, ErrorExpr{});
+    switch (ctx->getStart()->getType()) {
+      case RP::INT: return int_literal(static_cast<RP::IntLiteralContext*>(ctx), span);
+      case RP::NUMBER: return float_literal(static_cast<RP::FloatLiteralContext*>(ctx), span);
+      case RP::BAD_NUMBER: return bad_number(static_cast<RP::BadNumberContext*>(ctx), span);
+      case RP::STRING:
+        diags_.error("RV0110", span, "there are no strings in reward programs")
+            .help("a dictionary of reward terms is written as components: `component NAME = ...`");
+        return make(span, ErrorExpr{});
+      case RP::TRUE: return make(span, BoolLit{true});
+      case RP::FALSE: return make(span, BoolLit{false});
+      case RP::LPAREN: {
+        ExprPtr inner = expr(rule_at<RP::ExprContext>(ctx, 1));
+        inner->span = span;
+        return inner;
+      }
+      case RP::LBRACKET: {  // [ argList? ]
+        VectorLit lit;
+        if (ctx->children.size() == 3) lit.elements = args(rule_at<RP::ArgListContext>(ctx, 1));
+        return make(span, std::move(lit));
+      }
+      default: return name_or_call(static_cast<RP::NameOrCallContext*>(ctx), span);
     }
-    if (auto* b = dynamic_cast<RP::BoolLiteralContext*>(ctx)) {
-      return make(span, BoolLit{b->TRUE() != nullptr});
-    }
-    if (auto* p = dynamic_cast<RP::ParenExprContext*>(ctx)) {
-      ExprPtr inner = expr(p->expr());
-      inner->span = span;
-      return inner;
-    }
-    if (auto* v = dynamic_cast<RP::VectorLiteralContext*>(ctx)) {
-      VectorLit lit;
-      if (v->argList()) lit.elements = args(v->argList());
-      return make(span, std::move(lit));
-    }
-    return name_or_call(static_cast<RP::NameOrCallContext*>(ctx), span);
   }
 
   /// primary : INT
@@ -513,15 +529,15 @@ class AstBuilder {
 
   /// primary : dotted (LPAREN argList? RPAREN)?     dotted : IDENT (DOT IDENT)* ;
   ExprPtr name_or_call(RP::NameOrCallContext* ctx, SourceSpan span) {
-    RP::DottedContext* dotted = ctx->dotted();
-    std::string text = dotted->getText();
-    if (ctx->LPAREN()) {
+    auto* dotted = rule_at<RP::DottedContext>(ctx, 0);
+    std::string text = dotted_text(dotted);
+    if (ctx->children.size() > 1) {  // ( argList? )
       Call call{text, ctx_span(dotted), {}};
-      if (ctx->argList()) call.args = args(ctx->argList());
+      if (ctx->children.size() == 4) call.args = args(rule_at<RP::ArgListContext>(ctx, 2));
       return make(span, std::move(call));
     }
-    if (dotted->IDENT().size() == 1) return make(span, Name{text});
-    std::string last = dotted->IDENT().back()->getText();
+    if (dotted->children.size() == 1) return make(span, Name{text});
+    std::string last = token_at(dotted, dotted->children.size() - 1)->getText();
     diags_.error("RV0109", span, "`" + text + "`: there is no attribute access")
         .help("declare `" + last + "` as an input of the program and write `" + last + "`");
     return make(span, ErrorExpr{});
@@ -530,8 +546,15 @@ class AstBuilder {
   /// argList : expr (COMMA expr)* COMMA? ;
   std::vector<ExprPtr> args(RP::ArgListContext* ctx) {
     std::vector<ExprPtr> out;
-    for (RP::ExprContext* e : ctx->expr()) out.push_back(expr(e));
+    for (std::size_t i = 0; i < ctx->children.size(); i += 2) out.push_back(expr(rule_at<RP::ExprContext>(ctx, i)));
     return out;
+  }
+
+  // dotted : IDENT (DOT IDENT)* ; the tokens' text run together.
+  static std::string dotted_text(RP::DottedContext* ctx) {
+    std::string text;
+    for (std::size_t i = 0; i < ctx->children.size(); ++i) text += token_at(ctx, i)->getText();
+    return text;
   }
 };
 
