@@ -54,10 +54,13 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-rv::checked::Program checked(const std::string& name, const std::string& text, const rv::FrontendOptions& fo = {}) {
+rv::checked::Program checked(const std::string& name, const std::string& text,
+                             const rv::FrontendOptions& fo = {}) {
   rv::FrontendResult r = rv::check_text(name, text, rv::envs::builtin_schemas(), fo);
-  if (!r.checked || !r.ok())
-    fail(name + " does not check:\n" + rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, name));
+  if (!r.checked || !r.ok()) {
+    const rv::SourceFile* source = r.source ? &*r.source : nullptr;
+    fail(name + " does not check:\n" + rv::render_text(r.diags.sorted(), source, name));
+  }
   return std::move(*r.checked);
 }
 

@@ -364,7 +364,8 @@ class AstBuilder {
     if (ctx->children.size() == 1) return comparison(rule_at<RP::ComparisonContext>(ctx, 0));
     antlr4::Token* op = token_at(ctx, 0);
     if (op->getType() == RP::C_NOT) {
-      diags_.error("RV0105", token_span(op), "`!` is not an operator here").suggest("not ", "write `not`");
+      diags_.error("RV0105", token_span(op), "`!` is not an operator here")
+          .suggest("not ", "write `not`");
     }
     return make(ctx_span(ctx), Unary{UnaryOp::Not, not_expr(rule_at<RP::NotExprContext>(ctx, 1))});
   }
@@ -375,7 +376,9 @@ class AstBuilder {
     Compare c;
     for (std::size_t i = 0; i < ctx->children.size(); i += 2) {
       c.operands.push_back(additive(rule_at<RP::AdditiveContext>(ctx, i)));
-      if (i + 1 < ctx->children.size()) c.ops.push_back(compare_op(rule_at<RP::CompareOpContext>(ctx, i + 1)));
+      if (i + 1 < ctx->children.size()) {
+        c.ops.push_back(compare_op(rule_at<RP::CompareOpContext>(ctx, i + 1)));
+      }
     }
     return make(ctx_span(ctx), std::move(c));
   }
@@ -425,7 +428,8 @@ class AstBuilder {
     if (ctx->children.size() == 1) return base;
     antlr4::Token* op = token_at(ctx, 1);
     if (op->getType() == RP::CARET) {
-      diags_.error("RV0105", token_span(op), "`^` is not an operator here").suggest("**", "write `**` for a power");
+      diags_.error("RV0105", token_span(op), "`^` is not an operator here")
+          .suggest("**", "write `**` for a power");
     }
     ExprPtr exponent = unary(rule_at<RP::UnaryContext>(ctx, 2));
     return make(ctx_span(ctx), Binary{BinaryOp::Pow, std::move(base), std::move(exponent)});
@@ -546,7 +550,9 @@ class AstBuilder {
   /// argList : expr (COMMA expr)* COMMA? ;
   std::vector<ExprPtr> args(RP::ArgListContext* ctx) {
     std::vector<ExprPtr> out;
-    for (std::size_t i = 0; i < ctx->children.size(); i += 2) out.push_back(expr(rule_at<RP::ExprContext>(ctx, i)));
+    for (std::size_t i = 0; i < ctx->children.size(); i += 2) {
+      out.push_back(expr(rule_at<RP::ExprContext>(ctx, i)));
+    }
     return out;
   }
 

@@ -51,8 +51,12 @@ class ObjectCompiler final : public llvm::orc::IRCompileLayer::IRCompiler {
 }  // namespace
 
 llvm::orc::JITTargetMachineBuilder host_machine(llvm::CodeGenOpt::Level level) {
-  llvm::Expected<llvm::orc::JITTargetMachineBuilder> jtmb = llvm::orc::JITTargetMachineBuilder::detectHost();
-  if (!jtmb) throw std::runtime_error("revolvec JIT: detecting the host CPU: " + llvm::toString(jtmb.takeError()));
+  llvm::Expected<llvm::orc::JITTargetMachineBuilder> jtmb =
+      llvm::orc::JITTargetMachineBuilder::detectHost();
+  if (!jtmb) {
+    throw std::runtime_error("revolvec JIT: detecting the host CPU: " +
+                             llvm::toString(jtmb.takeError()));
+  }
   jtmb->setCodeGenOptLevel(level);
   jtmb->getOptions().AllowFPOpFusion = llvm::FPOpFusion::Strict;  // never contract into FMA
   // LLVM's JIT default on x86-64 is the large code model.

@@ -31,8 +31,8 @@ std::unique_ptr<Compiler> compiler(llvm::CodeGenOpt::Level level) {
 
 // One object: the program's module for `entry`, unoptimised (the
 // pipeline's job here is only instruction selection onwards).
-std::string object(Compiler& c, llvm::TargetMachine& tm, const checked::Program& p, jit::Entry entry,
-                   bool fast_isel) {
+std::string object(Compiler& c, llvm::TargetMachine& tm, const checked::Program& p,
+                   jit::Entry entry, bool fast_isel) {
   llvm::LLVMContext ctx;
   std::unique_ptr<llvm::Module> m = jit::build_module(p, ctx, "p", entry, fast_isel).module;
   m->setDataLayout(tm.createDataLayout());
@@ -47,7 +47,8 @@ TEST_CASE("a reused codegen pipeline writes the objects a fresh one writes") {
   llvm::InitializeNativeTargetAsmPrinter();
   for (llvm::CodeGenOpt::Level level : {llvm::CodeGenOpt::None, llvm::CodeGenOpt::Default}) {
     std::unique_ptr<Compiler> reused = compiler(level);
-    std::unique_ptr<llvm::TargetMachine> tm = std::move(*jit::host_machine(level).createTargetMachine());
+    std::unique_ptr<llvm::TargetMachine> tm =
+        std::move(*jit::host_machine(level).createTargetMachine());
     int compared = 0;
     for (const Schema& schema : envs::builtin_schemas().all()) {
       for (uint64_t seed = 0; seed < 30; ++seed) {
