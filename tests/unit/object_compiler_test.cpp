@@ -6,17 +6,23 @@
 #include <doctest/doctest.h>
 
 #include <llvm/IR/LLVMContext.h>
+#include <llvm/AsmParser/Parser.h>
 #include <llvm/IR/Module.h>
+#include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Target/TargetMachine.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
+#include "compiler/frontend.h"
 #include "envs/schemas.h"
+#include "runtime/jit/compiled_reward.h"
 #include "runtime/jit/codegen.h"
 #include "runtime/jit/object_compiler.h"
 #include "tests/unit/runtime_test_support.h"
+#include "tests/unit/test_support.h"
 
 namespace rv::test {
 namespace {
@@ -67,6 +73,40 @@ TEST_CASE("a reused codegen pipeline writes the objects a fresh one writes") {
     }
     CHECK(compared == 2 * 30 * static_cast<int>(envs::builtin_schemas().all().size()));
   }
+}
+
+// The same over optimised modules (the JIT's O2 IR as `revolvec compile
+// --emit llvm` prints it: the step entry and the vectorised batch entry),
+// of the paper's programs, compiled in turn through one pipeline.
+std::string object_of_ir(Compiler& c, const std::string& ir) {
+  llvm::LLVMContext ctx;
+  llvm::SMDiagnostic error;
+  std::unique_ptr<llvm::Module> m = llvm::parseAssemblyString(ir, error, ctx);
+  REQUIRE_MESSAGE(m != nullptr, error.getMessage().str());
+  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> bytes = c(*m);
+  REQUIRE(static_cast<bool>(bytes));
+  return std::string((*bytes)->getBuffer());
+}
+
+TEST_CASE("a reused codegen pipeline writes the paper's optimised objects as a fresh one does") {
+  llvm::InitializeNativeTarget();
+  llvm::InitializeNativeTargetAsmPrinter();
+  std::unique_ptr<Compiler> reused = compiler(llvm::CodeGenOpt::Default);
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_dir() / "examples/paper")) {
+    FrontendResult r = check_file(entry.path().string(), envs::builtin_schemas());
+    REQUIRE(r.ok());
+    std::string ir = emit_llvm_ir(*r.checked, {OptLevel::O2});
+    std::size_t batch = ir.find("; ModuleID", 1);  // the step module, then the batch module
+    REQUIRE(batch != std::string::npos);
+    for (const std::string& module : {ir.substr(0, batch), ir.substr(batch)}) {
+      INFO(entry.path().filename().string());
+      std::string once = object_of_ir(*reused, module);
+      CHECK(once == object_of_ir(*compiler(llvm::CodeGenOpt::Default), module));
+      ++compared;
+    }
+  }
+  CHECK(compared == 20);
 }
 
 }  // namespace
