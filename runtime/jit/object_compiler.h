@@ -3,9 +3,10 @@
 //
 // ORC's SimpleCompiler builds a new legacy pass manager with the whole
 // codegen pipeline (instruction selection, register allocation, the
-// assembler) for every module it compiles. For a reward program that is a
-// tenth of the compile time at either level: the pipeline's construction,
-// pass scheduling and analysis-usage queries are the same every time. This
+// assembler) for every module it compiles. For a reward program that was a
+// sixth of the compile time at O0 and a fifth at O2, and most of a small
+// program's: the pipeline's construction, pass scheduling and
+// analysis-usage queries are the same every time. This
 // compiler builds the pipeline once and keeps it. LLVM supports running one
 // codegen pass manager over many modules: the machine module info resets its
 // MC context at the end of each run, the assembly printer re-initialises the
