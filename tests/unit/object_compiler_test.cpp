@@ -30,9 +30,17 @@ namespace {
 using Compiler = llvm::orc::IRCompileLayer::IRCompiler;
 
 std::unique_ptr<Compiler> compiler(llvm::CodeGenOpt::Level level) {
+  llvm::InitializeNativeTarget();  // once per process; later calls do nothing
+  llvm::InitializeNativeTargetAsmPrinter();
   llvm::Expected<std::unique_ptr<Compiler>> c = jit::make_object_compiler(jit::host_machine(level));
   REQUIRE(static_cast<bool>(c));
   return std::move(*c);
+}
+
+std::string bytes_of(Compiler& c, llvm::Module& m) {
+  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> bytes = c(m);
+  REQUIRE(static_cast<bool>(bytes));
+  return std::string((*bytes)->getBuffer());
 }
 
 // One object: the program's module for `entry`, unoptimised (the
@@ -43,14 +51,10 @@ std::string object(Compiler& c, llvm::TargetMachine& tm, const checked::Program&
   std::unique_ptr<llvm::Module> m = jit::build_module(p, ctx, "p", entry, fast_isel).module;
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
-  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> bytes = c(*m);
-  REQUIRE(static_cast<bool>(bytes));
-  return std::string((*bytes)->getBuffer());
+  return bytes_of(c, *m);
 }
 
 TEST_CASE("a reused codegen pipeline writes the objects a fresh one writes") {
-  llvm::InitializeNativeTarget();
-  llvm::InitializeNativeTargetAsmPrinter();
   for (llvm::CodeGenOpt::Level level : {llvm::CodeGenOpt::None, llvm::CodeGenOpt::Default}) {
     std::unique_ptr<Compiler> reused = compiler(level);
     std::unique_ptr<llvm::TargetMachine> tm =
@@ -83,14 +87,10 @@ std::string object_of_ir(Compiler& c, const std::string& ir) {
   llvm::SMDiagnostic error;
   std::unique_ptr<llvm::Module> m = llvm::parseAssemblyString(ir, error, ctx);
   REQUIRE_MESSAGE(m != nullptr, error.getMessage().str());
-  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> bytes = c(*m);
-  REQUIRE(static_cast<bool>(bytes));
-  return std::string((*bytes)->getBuffer());
+  return bytes_of(c, *m);
 }
 
 TEST_CASE("a reused codegen pipeline writes the paper's optimised objects as a fresh one does") {
-  llvm::InitializeNativeTarget();
-  llvm::InitializeNativeTargetAsmPrinter();
   std::unique_ptr<Compiler> reused = compiler(llvm::CodeGenOpt::Default);
   int compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(source_dir() / "examples/paper")) {
