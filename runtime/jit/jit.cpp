@@ -1,6 +1,7 @@
 // The JIT driver: optimisation pipeline, ORC LLJIT instances (one per
 // optimisation level), the compile cache and the code lifetime.
 #include <llvm/Analysis/TargetLibraryInfo.h>
+#include <llvm/ExecutionEngine/JITEventListener.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/RTDyldObjectLinkingLayer.h>
@@ -12,6 +13,7 @@
 #include <llvm/Target/TargetMachine.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -60,6 +62,17 @@ llvm::orc::JITTargetMachineBuilder machine_for(OptLevel level) {
   return host_machine(level == OptLevel::O0 ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default);
 }
 
+// With REVOLVEC_JIT_PERF=1 in the environment, LLVM's perf listener: every
+// program's code is written to a jit-PID.dump file (under $JITDUMPDIR or
+// $HOME, in .debug/jit/) that `perf inject --jit` reads, so that `perf
+// report` names the reward functions instead of showing unknown addresses
+// (docs/runtime.md). Read once, when the first JIT is made.
+llvm::JITEventListener* perf_listener() {
+  const char* flag = std::getenv("REVOLVEC_JIT_PERF");
+  if (!flag || std::string(flag) != "1") return nullptr;
+  return llvm::JITEventListener::createPerfJITEventListener();
+}
+
 // One JIT per optimisation level, created on first use; all compiles are
 // serialised by `mutex` (they take milliseconds), calls into code are not.
 class Engine {
@@ -101,7 +114,9 @@ class Engine {
     builder.setCompileFunctionCreator(make_object_compiler);
     builder.setObjectLinkingLayerCreator([](llvm::orc::ExecutionSession& session, const llvm::Triple&) {
       auto memory = [] { return std::make_unique<ProgramMemory>(); };
-      return std::make_unique<llvm::orc::RTDyldObjectLinkingLayer>(session, std::move(memory));
+      auto layer = std::make_unique<llvm::orc::RTDyldObjectLinkingLayer>(session, std::move(memory));
+      if (llvm::JITEventListener* perf = perf_listener()) layer->registerJITEventListener(*perf);
+      return layer;
     });
     std::unique_ptr<llvm::orc::LLJIT> j = check(builder.create(), "creating the JIT");
     char prefix = j->getDataLayout().getGlobalPrefix();

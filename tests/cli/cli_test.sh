@@ -97,6 +97,16 @@ contains out "  speed_reward = 1.6947826703147382" "eval prints the components"
 cp "$tmp/out" "$tmp/jit.out"
 expect 0 "eval with the interpreter" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.json" --engine interp
 cmp -s "$tmp/out" "$tmp/jit.out" || { echo "FAIL: interp and jit print different values"; fails=$((fails + 1)); }
+# REVOLVEC_JIT_PERF=1: a perf jitdump that names the compiled step function;
+# without it, none.
+mkdir -p "$tmp/dump_on" "$tmp/dump_off"
+expect 0 "eval with the perf listener" -- env JITDUMPDIR="$tmp/dump_on" REVOLVEC_JIT_PERF=1 "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.json"
+dump="$(find "$tmp/dump_on" -name 'jit-*.dump' | head -1)"
+if [ -z "$dump" ] || ! grep -aq '_step' "$dump"; then
+  echo "FAIL: REVOLVEC_JIT_PERF=1 wrote no jitdump naming the step function"; fails=$((fails + 1))
+fi
+expect 0 "eval without the perf listener" -- env JITDUMPDIR="$tmp/dump_off" "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.json"
+[ -z "$(find "$tmp/dump_off" -name 'jit-*.dump')" ] || { echo "FAIL: a jitdump without REVOLVEC_JIT_PERF"; fails=$((fails + 1)); }
 printf '{"speed": 1.0, "collision": true, "min_pos": 0, "action_list": [0,0,0,0]}\n{"speed": 9.0, "collision": false, "min_pos": "nan", "action_list": [0,0,0,0]}\n' > "$tmp/vars.jsonl"
 expect 0 "eval on JSON lines" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/vars.jsonl"
 /usr/bin/python3 - "$tmp/out" <<'PY' || fails=$((fails + 1))
