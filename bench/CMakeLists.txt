@@ -19,3 +19,7 @@ target_include_directories(bench_rl PRIVATE "${PROJECT_SOURCE_DIR}")
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE rv_compiler rv_envs rv_runtime)
 target_include_directories(bench_pipeline PRIVATE "${PROJECT_SOURCE_DIR}")
+# It asks the code generator (an LLVM module) whether a program's step code has loops.
+find_package(LLVM 16 REQUIRED CONFIG)
+target_include_directories(bench_pipeline SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+target_link_libraries(bench_pipeline PRIVATE LLVM)

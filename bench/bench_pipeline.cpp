@@ -14,16 +14,17 @@
 // the programs more than 15% apart, and the compile-time medians.
 //
 //   build/bench/bench_pipeline [PROGRAMS_PER_SCHEMA [EXAMPLES_DIR]]   (60, examples/paper)
+#include <llvm/IR/LLVMContext.h>
+#include <llvm/IR/Module.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@
 #include "compiler/generate/random_program.h"
 #include "compiler/syntax/printer.h"
 #include "envs/schemas.h"
+#include "runtime/jit/codegen.h"
 #include "runtime/jit/compiled_reward.h"
 
 namespace {
@@ -65,11 +67,10 @@ struct Totals {
 };
 
 // Whether the step code has loops (a vector operation too long to write
-// out, codegen.h), which decides the step pipeline: the O0 IR says.
+// out), which decides the step pipeline: the code generator's own answer.
 bool has_loops(const rv::checked::Program& program) {
-  std::string ir = rv::emit_llvm_ir(program, {rv::OptLevel::O0});
-  std::size_t batch = ir.find("_batch(");
-  return ir.substr(0, batch).find("\nloop:") != std::string::npos;
+  llvm::LLVMContext context;
+  return rv::jit::build_module(program, context, "probe", rv::jit::Entry::Step).has_loops;
 }
 
 // Compiles one program both ways and times both, rounds interleaved.
@@ -163,11 +164,11 @@ void paper(const std::string& dir, std::mt19937_64& rng) {
   }
   std::sort(files.begin(), files.end());
   for (const std::filesystem::path& file : files) {
-    std::ifstream stream(file);
-    std::stringstream text;
-    text << stream.rdbuf();
-    rv::FrontendResult r = rv::check_text(file.filename().string(), text.str(), rv::envs::builtin_schemas());
-    if (!r.ok()) continue;
+    rv::FrontendResult r = rv::check_file(file.string(), rv::envs::builtin_schemas());
+    if (!r.ok()) {
+      std::fprintf(stderr, "bench_pipeline: %s does not check; left out\n", file.c_str());
+      continue;
+    }
     compare(*r.checked, random_inputs(r.checked->slot_count, rng), file.stem().c_str(), t);
   }
   print_totals(t);
