@@ -1,8 +1,8 @@
 # What runs a checked reward program: the reference interpreter, the LLVM
 # ORC JIT (all LLVM code is in jit/codegen.cpp, jit/jit.cpp,
 # jit/object_compiler.cpp, jit/program_memory.cpp and
-# jit/vector_library.cpp), the
-# non-finite policy and the component statistics.
+# jit/vector_library.cpp), the non-finite policy and the component
+# statistics.
 find_package(LLVM 16 REQUIRED CONFIG)
 
 add_library(rv_runtime STATIC
