@@ -9,12 +9,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
+#include "bench/handwritten_batch.h"
 #include "bench/handwritten_rewards.h"
 #include "bench/mvec_floor.h"
 #include "compiler/diagnostics/render.h"
@@ -99,25 +103,17 @@ double median_ns_per_call(F call, int calls) {
 
 using StepFn = void (*)(const double*, double*);
 
-// Median ns per call of each function, measured in alternation (rep by rep)
+// Median ns of one run of each closure, measured in alternation (rep by rep)
 // so that all of them see the same machine load.
-std::vector<double> per_call(const std::vector<std::vector<double>>& in, const std::vector<StepFn>& fns) {
-  std::vector<std::vector<double>> samples(fns.size());
-  double out[16];
-  double sink = 0;
-  const int calls = 200000;
-  for (int rep = 0; rep < 21; ++rep) {
-    for (std::size_t f = 0; f < fns.size(); ++f) {
-      StepFn fn = fns[f];
+std::vector<double> alternating_medians(const std::vector<std::function<void()>>& runs, int reps) {
+  std::vector<std::vector<double>> samples(runs.size());
+  for (int rep = 0; rep < reps; ++rep) {
+    for (std::size_t f = 0; f < runs.size(); ++f) {
       auto t0 = Clock::now();
-      for (int i = 0; i < calls; ++i) {
-        fn(in[i & 1023].data(), out);
-        sink += out[0];
-      }
-      samples[f].push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / calls);
+      runs[f]();
+      samples[f].push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
     }
   }
-  if (sink == 12345.678) std::puts("");  // keeps the calls alive
   std::vector<double> medians;
   for (std::vector<double>& s : samples) {
     std::sort(s.begin(), s.end());
@@ -126,19 +122,76 @@ std::vector<double> per_call(const std::vector<std::vector<double>>& in, const s
   return medians;
 }
 
+// Median ns per call of each step function, in alternation.
+std::vector<double> per_call(const std::vector<std::vector<double>>& in, const std::vector<StepFn>& fns) {
+  const int calls = 200000;
+  double out[16];
+  double sink = 0;
+  std::vector<std::function<void()>> runs;
+  for (StepFn fn : fns) {
+    runs.push_back([&, fn] {
+      for (int i = 0; i < calls; ++i) {
+        fn(in[i & 1023].data(), out);
+        sink += out[0];
+      }
+    });
+  }
+  std::vector<double> ns = alternating_medians(runs, 21);
+  if (sink == 12345.678) std::puts("");  // keeps the calls alive
+  for (double& x : ns) x /= calls;
+  return ns;
+}
+
 double per_call_interp(const std::vector<std::vector<double>>& in, const rv::Interpreter& interp) {
   std::vector<double> out(interp.output_count());
   return median_ns_per_call([&](int i) { interp.evaluate(in[i & 1023], out); }, 20000);
 }
 
-double per_env_batched(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r, int n) {
-  uint32_t slots = r.slot_count();
-  std::vector<double> soa(static_cast<std::size_t>(slots) * n), out(r.output_count() * n);
+// The first n states in struct-of-arrays layout: slot s of state i at [s * n + i].
+std::vector<double> to_soa(const std::vector<std::vector<double>>& in, uint32_t slots, int n) {
+  std::vector<double> soa(static_cast<std::size_t>(slots) * n);
   for (int i = 0; i < n; ++i) {
     for (uint32_t s = 0; s < slots; ++s) soa[s * n + i] = in[i][s];
   }
+  return soa;
+}
+
+double per_env_batched(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r, int n) {
+  std::vector<double> soa = to_soa(in, r.slot_count(), n), out(r.output_count() * n);
   int calls = std::max(1, 2000000 / std::max(n, 16) / 8);
   return median_ns_per_call([&](int) { r.evaluate_batch(soa.data(), out.data(), n, n); }, calls) / n;
+}
+
+bool same_bits_or_both_nan(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Box 13 at N = 1024, in alternation: the JIT's batch entry, the same reward
+// hand-written with AVX-512 intrinsics, and the floor of its libmvec calls.
+// The hand-written outputs must first equal the JIT's bit for bit, so that
+// both are known to compute the same thing. Empty without AVX-512.
+std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r) {
+  if (!rv::bench::have_avx512()) return "";
+  const int n = 1024, passes = 100;
+  std::vector<double> soa = to_soa(in, r.slot_count(), n);
+  std::vector<double> jit_out(r.output_count() * n), hand_out(jit_out.size());
+  r.evaluate_batch(soa.data(), jit_out.data(), n, n);
+  rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n);
+  for (std::size_t k = 0; k < jit_out.size(); ++k) {
+    if (!same_bits_or_both_nan(jit_out[k], hand_out[k])) {
+      fail(fmt::format("hand-written box 13 batch differs from the JIT at output {} of environment {}: {} vs {}",
+                       k / n, k % n, hand_out[k], jit_out[k]));
+    }
+  }
+  std::vector<double> ns = alternating_medians(
+      {[&] { for (int p = 0; p < passes; ++p) r.evaluate_batch(soa.data(), jit_out.data(), n, n); },
+       [&] { for (int p = 0; p < passes; ++p) rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n); }},
+      31);
+  double jit = ns[0] / passes / n, hand = ns[1] / passes / n;
+  return fmt::format("\nBox 13 at N = 1024, in alternation: JIT O2 {:.2f} ns, the same reward hand-written\n"
+                     "with AVX-512 intrinsics and the same libmvec calls (g++ -O2, outputs checked equal bit\n"
+                     "for bit) {:.2f} ns per environment; JIT / hand-written {:.2f}.\n",
+                     jit, hand, jit / hand);
 }
 
 struct Latency {
@@ -214,7 +267,7 @@ int main(int argc, char** argv) {
   std::printf("### ns per call (one environment step)\n\n");
   std::printf("| reward | hand-written C++ -O2 | JIT O2 | JIT O0 | interpreter | Python/numpy | JIT O2 / C++ | Python / JIT O2 |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
-  std::string batched_rows, latency_rows;
+  std::string batched_rows, latency_rows, box13_note;
   for (const Reward& rw : kRewards) {
     std::string text = read(dir + "/" + rw.file + ".rv");
     const rv::checked::Program p = checked(rw.file, text);
@@ -232,6 +285,7 @@ int main(int argc, char** argv) {
                                 per_env_batched(in, o2, 1), per_env_batched(in, o2, 64),
                                 per_env_batched(in, o2, 1024), cell(py, rw.file, "batched_64_ns"),
                                 cell(py, rw.file, "batched_1024_ns"));
+    if (rw.handwritten == rv::bench::box13_handwritten) box13_note = box13_against_hand(in, o2);
     std::vector<double> batch_ms;
     Latency l0 = compile_latency(text, rv::OptLevel::O0, 60);
     Latency l2 = compile_latency(text, rv::OptLevel::O2, 60, &batch_ms);
@@ -242,6 +296,7 @@ int main(int argc, char** argv) {
   std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, libmvec)\n\n");
   std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
               batched_rows.c_str());
+  std::printf("%s", box13_note.c_str());
   if (__builtin_cpu_supports("avx2")) {
     std::printf("\nFloor for box 13 at N = 1024: its three exp and one sqrt per environment through\n"
                 "libmvec's vector calls, nothing else: AVX2 (4 wide) %.2f ns", exp3_sqrt_floor_ns(1024, 4));

@@ -1,0 +1,73 @@
+// Box 13 batched by hand (handwritten_batch.h). Each line mirrors a line of
+// examples/paper/box13_revolve_driving.rv, with the rewrites a careful
+// engineer (and LLVM) makes that keep every bit: -x / 0.5 as -2 * x and
+// -x / 0.1 as x / -0.1. Compiled with -O2 and an AVX-512 target attribute,
+// so the rest of the bench needs no such flags.
+#include "bench/handwritten_batch.h"
+
+#include <immintrin.h>
+
+extern "C" __m512d _ZGVeN8v_exp(__m512d);
+
+namespace rv::bench {
+
+namespace {
+
+#define RV_AVX512 __attribute__((target("avx512f")))
+
+RV_AVX512 inline __m512d splat(double x) { return _mm512_set1_pd(x); }
+
+// std of the four steering commands (slots 12..15), population form.
+RV_AVX512 inline __m512d std4(const double* soa, long n, long i) {
+  __m512d a0 = _mm512_loadu_pd(soa + 12 * n + i), a1 = _mm512_loadu_pd(soa + 13 * n + i);
+  __m512d a2 = _mm512_loadu_pd(soa + 14 * n + i), a3 = _mm512_loadu_pd(soa + 15 * n + i);
+  __m512d mean = _mm512_mul_pd(_mm512_add_pd(_mm512_add_pd(_mm512_add_pd(a0, a1), a2), a3), splat(0.25));
+  __m512d d0 = _mm512_sub_pd(a0, mean), d1 = _mm512_sub_pd(a1, mean);
+  __m512d d2 = _mm512_sub_pd(a2, mean), d3 = _mm512_sub_pd(a3, mean);
+  __m512d ss = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(d0, d0), _mm512_mul_pd(d1, d1)), _mm512_mul_pd(d2, d2));
+  ss = _mm512_add_pd(ss, _mm512_mul_pd(d3, d3));
+  return _mm512_sqrt_pd(_mm512_mul_pd(ss, splat(0.25)));
+}
+
+// clip(x, lo, hi) as the language defines it: NaN passes through.
+RV_AVX512 inline __m512d clip(__m512d x, double lo, double hi) {
+  __mmask8 below = _mm512_cmp_pd_mask(x, splat(lo), _CMP_LT_OQ);
+  x = _mm512_mask_mov_pd(x, below, splat(lo));
+  __mmask8 above = _mm512_cmp_pd_mask(x, splat(hi), _CMP_GT_OQ);
+  return _mm512_mask_mov_pd(x, above, splat(hi));
+}
+
+}  // namespace
+
+bool have_avx512() { return __builtin_cpu_supports("avx512f"); }
+
+// Driving slots: speed 6, collision 7, min_pos 8, action_list 12..15.
+RV_AVX512 void box13_avx512_batch(const double* soa, double* out, long n) {
+  for (long i = 0; i < n; i += 8) {
+    __m512d speed = _mm512_loadu_pd(soa + 6 * n + i);
+    __mmask8 collision = _mm512_cmp_pd_mask(_mm512_loadu_pd(soa + 7 * n + i), _mm512_setzero_pd(), _CMP_NEQ_UQ);
+    __mmask8 slow = _mm512_cmp_pd_mask(speed, splat(4.5), _CMP_LT_OQ);
+    __m512d collision_penalty = _mm512_maskz_mov_pd(collision, splat(-100.0));
+    __m512d inactivity_penalty = _mm512_maskz_mov_pd(slow, splat(-10.0));
+    __mmask8 in_range = _mm512_cmp_pd_mask(speed, splat(9.0), _CMP_GE_OQ) &
+                        _mm512_cmp_pd_mask(speed, splat(10.5), _CMP_LE_OQ);
+    __m512d score = _mm512_sub_pd(splat(1.0), _mm512_div_pd(_mm512_abs_pd(_mm512_sub_pd(speed, splat(9.75))), splat(1.75)));
+    // -score / 0.5 is -2 * score exactly: the else branch (-1) becomes 2.
+    __m512d e = _ZGVeN8v_exp(_mm512_mask_mul_pd(splat(2.0), in_range, score, splat(-2.0)));
+    __m512d speed_reward = _mm512_mul_pd(splat(2.0), _mm512_div_pd(splat(1.0), _mm512_add_pd(splat(1.0), e)));
+    __m512d position_reward = _ZGVeN8v_exp(_mm512_div_pd(_mm512_loadu_pd(soa + 8 * n + i), splat(-0.1)));
+    __m512d smoothness_reward = _mm512_mul_pd(splat(0.5), _ZGVeN8v_exp(_mm512_div_pd(std4(soa, n, i), splat(-0.1))));
+    __m512d raw = _mm512_add_pd(_mm512_add_pd(collision_penalty, inactivity_penalty), speed_reward);
+    raw = _mm512_add_pd(_mm512_add_pd(raw, position_reward), smoothness_reward);
+    raw = _mm512_mask_mov_pd(raw, slow, inactivity_penalty);
+    raw = _mm512_mask_mov_pd(raw, collision, collision_penalty);
+    _mm512_storeu_pd(out + i, clip(raw, -1.0, 1.0));
+    _mm512_storeu_pd(out + 1 * n + i, collision_penalty);
+    _mm512_storeu_pd(out + 2 * n + i, inactivity_penalty);
+    _mm512_storeu_pd(out + 3 * n + i, speed_reward);
+    _mm512_storeu_pd(out + 4 * n + i, position_reward);
+    _mm512_storeu_pd(out + 5 * n + i, smoothness_reward);
+  }
+}
+
+}  // namespace rv::bench
