@@ -183,9 +183,13 @@ std::string box13_against_hand(const std::vector<std::vector<double>>& in, const
                        k / n, k % n, hand_out[k], jit_out[k]));
     }
   }
+  // Both write into the same buffer, so that both see the same placement of
+  // loads against stores (with separate buffers the ratio moved between
+  // 0.7 and 1.1 from run to run).
+  double* out = jit_out.data();
   std::vector<double> ns = alternating_medians(
-      {[&] { for (int p = 0; p < passes; ++p) r.evaluate_batch(soa.data(), jit_out.data(), n, n); },
-       [&] { for (int p = 0; p < passes; ++p) rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n); }},
+      {[&] { for (int p = 0; p < passes; ++p) r.evaluate_batch(soa.data(), out, n, n); },
+       [&] { for (int p = 0; p < passes; ++p) rv::bench::box13_avx512_batch(soa.data(), out, n); }},
       31);
   double jit = ns[0] / passes / n, hand = ns[1] / passes / n;
   return fmt::format("\nBox 13 at N = 1024, in alternation: JIT O2 {:.2f} ns, the same reward hand-written\n"

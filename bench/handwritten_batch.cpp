@@ -44,6 +44,7 @@ bool have_avx512() { return __builtin_cpu_supports("avx512f"); }
 // Driving slots: speed 6, collision 7, min_pos 8, action_list 12..15.
 RV_AVX512 void box13_avx512_batch(const double* soa, double* out, long n) {
   for (long i = 0; i < n; i += 8) {
+    __m512d steering_std = std4(soa, n, i);  // first, as the JIT orders it: fewer values live across the calls
     __m512d speed = _mm512_loadu_pd(soa + 6 * n + i);
     __mmask8 collision = _mm512_cmp_pd_mask(_mm512_loadu_pd(soa + 7 * n + i), _mm512_setzero_pd(), _CMP_NEQ_UQ);
     __mmask8 slow = _mm512_cmp_pd_mask(speed, splat(4.5), _CMP_LT_OQ);
@@ -56,7 +57,7 @@ RV_AVX512 void box13_avx512_batch(const double* soa, double* out, long n) {
     __m512d e = _ZGVeN8v_exp(_mm512_mask_mul_pd(splat(2.0), in_range, score, splat(-2.0)));
     __m512d speed_reward = _mm512_mul_pd(splat(2.0), _mm512_div_pd(splat(1.0), _mm512_add_pd(splat(1.0), e)));
     __m512d position_reward = _ZGVeN8v_exp(_mm512_div_pd(_mm512_loadu_pd(soa + 8 * n + i), splat(-0.1)));
-    __m512d smoothness_reward = _mm512_mul_pd(splat(0.5), _ZGVeN8v_exp(_mm512_div_pd(std4(soa, n, i), splat(-0.1))));
+    __m512d smoothness_reward = _mm512_mul_pd(splat(0.5), _ZGVeN8v_exp(_mm512_div_pd(steering_std, splat(-0.1))));
     __m512d raw = _mm512_add_pd(_mm512_add_pd(collision_penalty, inactivity_penalty), speed_reward);
     raw = _mm512_add_pd(_mm512_add_pd(raw, position_reward), smoothness_reward);
     raw = _mm512_mask_mov_pd(raw, slow, inactivity_penalty);
