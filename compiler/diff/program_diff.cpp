@@ -215,52 +215,45 @@ void diff_inputs(const Program& a, const Program& b, ProgramDiff& out) {
   }
 }
 
-}  // namespace
+// The names a side defines with `kind`, in source order.
+std::vector<std::string> names_of(const Side& s, DefKind kind) {
+  std::vector<std::string> v;
+  for (const std::string& n : s.order) {
+    if (s.defs.at(n).kind == kind) v.push_back(n);
+  }
+  return v;
+}
 
-ProgramDiff diff_programs(const Program& before, const Program& after) {
-  ProgramDiff out;
-  Side a = collect(before), b = collect(after);
-  out.env_changed = before.env != after.env;
-  out.old_env = before.env;
-  out.new_env = after.env;
-  diff_inputs(before, after, out);
-  std::set<std::string> changed_lets;
-  auto lets_of = [](const Side& s) {
-    std::vector<std::string> v;
-    for (const std::string& n : s.order) {
-      if (s.defs.at(n).kind == DefKind::Let) v.push_back(n);
-    }
-    return v;
-  };
-  for (const std::string& n : lets_of(b)) {
+// Added, changed and removed lets; returns their names.
+std::set<std::string> diff_lets(const Side& a, const Side& b, ProgramDiff& out) {
+  std::set<std::string> changed;
+  for (const std::string& n : names_of(b, DefKind::Let)) {
     auto it = a.defs.find(n);
     const Definition& nd = b.defs.at(n);
     if (it == a.defs.end() || it->second.kind != DefKind::Let) {
       out.lets.push_back({n, ChangeKind::Added, "", nd.text, nd.literal});
-      changed_lets.insert(n);
+      changed.insert(n);
     } else if (it->second.text != nd.text) {
       out.lets.push_back({n, ChangeKind::Changed, it->second.text, nd.text, nd.literal && it->second.literal});
-      changed_lets.insert(n);
+      changed.insert(n);
     }
   }
-  for (const std::string& n : lets_of(a)) {
+  for (const std::string& n : names_of(a, DefKind::Let)) {
     auto it = b.defs.find(n);
     if (it == b.defs.end() || it->second.kind != DefKind::Let) {
       out.lets.push_back({n, ChangeKind::Removed, a.defs.at(n).text, "", a.defs.at(n).literal});
-      changed_lets.insert(n);
+      changed.insert(n);
     }
   }
-  auto components_of = [](const Side& s) {
-    std::vector<std::string> v;
-    for (const std::string& n : s.order) {
-      if (s.defs.at(n).kind == DefKind::Component) v.push_back(n);
-    }
-    return v;
-  };
-  for (const std::string& n : components_of(b)) {
+  return changed;
+}
+
+// Every component of `after` (added, changed, affected through a changed
+// let, or unchanged), then those only `before` has.
+void diff_components(const Side& a, const Side& b, const std::set<std::string>& changed_lets, ProgramDiff& out) {
+  for (const std::string& n : names_of(b, DefKind::Component)) {
     auto it = a.defs.find(n);
-    const Definition& nd = b.defs.at(n);
-    ComponentChange c{n, ChangeKind::Unchanged, "", nd.text, {}};
+    ComponentChange c{n, ChangeKind::Unchanged, "", b.defs.at(n).text, {}};
     if (it == a.defs.end() || it->second.kind != DefKind::Component) {
       c.kind = ChangeKind::Added;
     } else {
@@ -274,12 +267,24 @@ ProgramDiff diff_programs(const Program& before, const Program& after) {
     }
     out.components.push_back(std::move(c));
   }
-  for (const std::string& n : components_of(a)) {
+  for (const std::string& n : names_of(a, DefKind::Component)) {
     auto it = b.defs.find(n);
     if (it == b.defs.end() || it->second.kind != DefKind::Component) {
       out.components.push_back({n, ChangeKind::Removed, a.defs.at(n).text, "", {}});
     }
   }
+}
+
+}  // namespace
+
+ProgramDiff diff_programs(const Program& before, const Program& after) {
+  ProgramDiff out;
+  Side a = collect(before), b = collect(after);
+  out.env_changed = before.env != after.env;
+  out.old_env = before.env;
+  out.new_env = after.env;
+  diff_inputs(before, after, out);
+  diff_components(a, b, diff_lets(a, b, out), out);
   out.old_total = total_text(a);
   out.new_total = total_text(b);
   if (out.old_total != out.new_total) out.total = ChangeKind::Changed;
