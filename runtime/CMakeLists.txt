@@ -1,6 +1,6 @@
 # What runs a checked reward program: the reference interpreter, the LLVM
 # ORC JIT (all LLVM code is in jit/codegen.cpp, jit/jit.cpp,
-# jit/object_compiler.cpp, jit/program_memory.cpp and
+# jit/mapping_pool.cpp, jit/object_compiler.cpp, jit/program_memory.cpp and
 # jit/vector_library.cpp), the non-finite policy and the component
 # statistics.
 find_package(LLVM 16 REQUIRED CONFIG)
@@ -14,6 +14,7 @@ add_library(rv_runtime STATIC
   jit/codegen.cpp
   jit/jit.cpp
   jit/object_compiler.cpp
+  jit/mapping_pool.cpp
   jit/program_memory.cpp
   jit/vector_library.cpp)
 target_link_libraries(rv_runtime PUBLIC rv_compiler PRIVATE LLVM nlohmann_json::nlohmann_json)

@@ -37,8 +37,7 @@ void ProgramMemory::reserveAllocationSpace(uintptr_t code_size, llvm::Align code
   std::size_t ro = round_to_pages(ro_size + ro_align.value());
   std::size_t rw = round_to_pages(rw_size + rw_align.value() + 2 * code_size + 16);
   std::error_code ec;
-  block_ = llvm::sys::Memory::allocateMappedMemory(
-      code + ro + rw, nullptr, llvm::sys::Memory::MF_READ | llvm::sys::Memory::MF_WRITE, ec);
+  block_ = pool_.take(code + ro + rw, ec);
   if (ec) {
     block_ = {};
     return;  // every allocation then fails, and RuntimeDyld says so
@@ -89,7 +88,7 @@ bool ProgramMemory::finalizeMemory(std::string* error) {
 
 ProgramMemory::~ProgramMemory() {
   deregisterEHFrames();
-  if (block_.base() != nullptr) llvm::sys::Memory::releaseMappedMemory(block_);
+  pool_.give_back(block_);
 }
 
 }  // namespace rv::jit

@@ -12,8 +12,9 @@
 //
 // Layout: [code | read-only data | read-write data], each region page
 // aligned, writable until finalizeMemory, then code read+execute and
-// read-only data read-only. The mapping goes when the object's code is
-// removed (ORC destroys the memory manager with the object's resources).
+// read-only data read-only. The mapping goes back to a MappingPool, for the
+// next program, when the object's code is removed (ORC destroys the memory
+// manager with the object's resources).
 #pragma once
 
 #include <llvm/ExecutionEngine/RuntimeDyld.h>
@@ -24,11 +25,13 @@
 #include <utility>
 #include <vector>
 
+#include "runtime/jit/mapping_pool.h"
+
 namespace rv::jit {
 
 class ProgramMemory final : public llvm::RuntimeDyld::MemoryManager {
  public:
-  ProgramMemory() = default;
+  explicit ProgramMemory(MappingPool& pool = program_mappings()) : pool_(pool) {}
   ProgramMemory(const ProgramMemory&) = delete;
   ProgramMemory& operator=(const ProgramMemory&) = delete;
   ~ProgramMemory() override;
@@ -58,6 +61,7 @@ class ProgramMemory final : public llvm::RuntimeDyld::MemoryManager {
     uint8_t* take(uintptr_t bytes, unsigned alignment);
   };
 
+  MappingPool& pool_;
   llvm::sys::MemoryBlock block_;
   Region code_, read_only_, read_write_;
   std::vector<std::pair<uint8_t*, std::size_t>> eh_frames_;
