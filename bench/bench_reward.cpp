@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -162,14 +161,18 @@ double per_env_batched(const std::vector<std::vector<double>>& in, const rv::Com
   return median_ns_per_call([&](int) { r.evaluate_batch(soa.data(), out.data(), n, n); }, calls) / n;
 }
 
-bool same_bits_or_both_nan(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+// Units in the last place between a and b (0 for equal bits or two NaNs).
+double ulps(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : HUGE_VAL;
+  if (a == b) return 0;
+  return std::fabs(a - b) / (std::nextafter(std::fabs(a), HUGE_VAL) - std::fabs(a));
 }
 
-// Box 13 at N = 1024, in alternation: the JIT's batch entry, the same reward
-// hand-written with AVX-512 intrinsics, and the floor of its libmvec calls.
-// The hand-written outputs must first equal the JIT's bit for bit, so that
-// both are known to compute the same thing. Empty without AVX-512.
+// Box 13 at N = 1024, in alternation: the JIT's batch entry against the same
+// reward hand-written with AVX-512 intrinsics. The hand-written outputs must
+// first agree with the JIT's: bit for bit when the JIT called the same
+// 8-wide libmvec functions (as on the hosts measured here), within the
+// batch path's few ulp when it chose other ones. Empty without AVX-512.
 std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r) {
   if (!rv::bench::have_avx512()) return "";
   const int n = 1024, passes = 100;
@@ -177,12 +180,15 @@ std::string box13_against_hand(const std::vector<std::vector<double>>& in, const
   std::vector<double> jit_out(r.output_count() * n), hand_out(jit_out.size());
   r.evaluate_batch(soa.data(), jit_out.data(), n, n);
   rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n);
+  double worst = 0;
   for (std::size_t k = 0; k < jit_out.size(); ++k) {
-    if (!same_bits_or_both_nan(jit_out[k], hand_out[k])) {
+    worst = std::max(worst, ulps(jit_out[k], hand_out[k]));
+    if (worst > 16) {
       fail(fmt::format("hand-written box 13 batch differs from the JIT at output {} of environment {}: {} vs {}",
                        k / n, k % n, hand_out[k], jit_out[k]));
     }
   }
+  std::string agreement = worst == 0 ? "outputs checked equal bit for bit" : fmt::format("outputs within {:.0f} ulp", worst);
   // Both write into the same buffer, so that both see the same placement of
   // loads against stores (with separate buffers the ratio moved between
   // 0.7 and 1.1 from run to run).
@@ -193,9 +199,9 @@ std::string box13_against_hand(const std::vector<std::vector<double>>& in, const
       31);
   double jit = ns[0] / passes / n, hand = ns[1] / passes / n;
   return fmt::format("\nBox 13 at N = 1024, in alternation: JIT O2 {:.2f} ns, the same reward hand-written\n"
-                     "with AVX-512 intrinsics and the same libmvec calls (g++ -O2, outputs checked equal bit\n"
-                     "for bit) {:.2f} ns per environment; JIT / hand-written {:.2f}.\n",
-                     jit, hand, jit / hand);
+                     "with AVX-512 intrinsics and 8-wide libmvec calls (g++ -O2, {})\n"
+                     "{:.2f} ns per environment; JIT / hand-written {:.2f}.\n",
+                     jit, agreement, hand, jit / hand);
 }
 
 struct Latency {
