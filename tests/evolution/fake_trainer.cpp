@@ -25,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -116,29 +117,16 @@ std::string directive(const std::string& text) {
   return mode;
 }
 
-int run(const Args& a) {
-  std::ifstream in(a.program);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (const char* ms = std::getenv("REVOLVEC_FAKE_SLEEP_MS")) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
-  }
-  std::string mode = directive(text);
-  if (mode == "crash") std::abort();
-  if (mode == "hang") std::this_thread::sleep_for(std::chrono::hours(24));
-  if (mode == "noresult") return 0;
-  if (mode == "garbage") return write(fs::path(a.out) / "result.json", "{\"status\": \"ok\", \"fitn"), 0;
-  if (mode == "fail") return fail(a, "the fake trainer was told to fail", 3);
-  if (mode == "flaky" && fs::path(a.out).filename() == "train-1") return fail(a, "flaky: first attempt fails", 4);
-
-  rv::FrontendResult r = rv::check_text(a.program, text, rv::envs::builtin_schemas());
-  if (!r.ok()) return fail(a, rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, a.program), 1);
-  if (r.checked->env != a.env) return fail(a, "the program is for " + r.checked->env, 1);
-  rv::CompiledReward reward = rv::compile_reward(*r.checked, {rv::OptLevel::O0, false});
-  rv::RewardEvaluator eval(reward, {}, 1);
-
-  std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(a.env);
+// What four scripted episodes of a reward give: the reward and a quality
+// signal per step, pooled, and per episode the fitness, return and length.
+struct Evaluation {
   std::vector<double> rewards, quality;
   json fitness = json::array(), returns = json::array(), lengths = json::array();
+};
+
+Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval) {
+  std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(a.env);
+  Evaluation out;
   const char* policies[] = {"scripted", "random", "scripted", "zero"};
   for (int e = 0; e < 4; ++e) {
     std::string kind = policies[e];
@@ -159,19 +147,49 @@ int run(const Args& a) {
     }
     eval.end_episode();
     if (e == 0) rv::envs::save_trajectory(t, (fs::path(a.out) / "eval_0.traj").string());
-    rewards.insert(rewards.end(), er.begin(), er.end());
-    quality.insert(quality.end(), eq.begin(), eq.end());
-    fitness.push_back(0.5 * (1 + pearson(er, eq)));
-    returns.push_back(ret);
-    lengths.push_back(er.size());
+    out.rewards.insert(out.rewards.end(), er.begin(), er.end());
+    out.quality.insert(out.quality.end(), eq.begin(), eq.end());
+    out.fitness.push_back(0.5 * (1 + pearson(er, eq)));
+    out.returns.push_back(ret);
+    out.lengths.push_back(er.size());
   }
+  return out;
+}
+
+// The failure the program's `# fake-trainer: MODE` line asks for, if any:
+// an exit code, or nothing to go on normally.
+std::optional<int> act_out(const Args& a, const std::string& mode) {
+  if (mode == "crash") std::abort();
+  if (mode == "hang") std::this_thread::sleep_for(std::chrono::hours(24));
+  if (mode == "noresult") return 0;
+  if (mode == "garbage") return write(fs::path(a.out) / "result.json", "{\"status\": \"ok\", \"fitn"), 0;
+  if (mode == "fail") return fail(a, "the fake trainer was told to fail", 3);
+  if (mode == "flaky" && fs::path(a.out).filename() == "train-1") return fail(a, "flaky: first attempt fails", 4);
+  return std::nullopt;
+}
+
+int run(const Args& a) {
+  std::ifstream in(a.program);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (const char* ms = std::getenv("REVOLVEC_FAKE_SLEEP_MS")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
+  }
+  std::string mode = directive(text);
+  if (std::optional<int> code = act_out(a, mode)) return *code;
+
+  rv::FrontendResult r = rv::check_text(a.program, text, rv::envs::builtin_schemas());
+  if (!r.ok()) return fail(a, rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, a.program), 1);
+  if (r.checked->env != a.env) return fail(a, "the program is for " + r.checked->env, 1);
+  rv::CompiledReward reward = rv::compile_reward(*r.checked, {rv::OptLevel::O0, false});
+  rv::RewardEvaluator eval(reward, {}, 1);
+  Evaluation ev = evaluate(a, eval);
   eval.stats().checkpoint();
-  double fit = 0.5 * (1 + pearson(rewards, quality));
+  double fit = 0.5 * (1 + pearson(ev.rewards, ev.quality));
   write(fs::path(a.out) / "policy.pt", "fake policy\n");
   write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
   json result{{"status", "ok"}, {"env", a.env}, {"steps", a.steps}, {"seed", a.seed},
               {"fitness", mode == "nan" ? json() : json(fit)},
-              {"evaluation", {{"episodes", 4}, {"fitness", fitness}, {"returns", returns}, {"lengths", lengths}}},
+              {"evaluation", {{"episodes", 4}, {"fitness", ev.fitness}, {"returns", ev.returns}, {"lengths", ev.lengths}}},
               {"component_stats", json::parse(eval.stats().to_json())},
               {"nonfinite", {{"replacements", eval.nonfinite_replacements()}}},
               {"steps_per_second", 1000.0}, {"wall_seconds", 0.1},
