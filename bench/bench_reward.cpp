@@ -88,18 +88,6 @@ std::vector<std::vector<double>> inputs(const rv::Schema& schema, std::mt19937_6
   return out;
 }
 
-template <class F>
-double median_ns_per_call(F call, int calls) {
-  std::vector<double> samples;
-  for (int rep = 0; rep < 15; ++rep) {
-    auto t0 = Clock::now();
-    for (int i = 0; i < calls; ++i) call(i);
-    samples.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / calls);
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
-}
-
 using StepFn = void (*)(const double*, double*);
 
 // Median ns of one run of each closure, measured in alternation (rep by rep)
@@ -119,6 +107,12 @@ std::vector<double> alternating_medians(const std::vector<std::function<void()>>
     medians.push_back(s[s.size() / 2]);
   }
   return medians;
+}
+
+// Median ns per call of `call` over 15 runs of `calls` calls.
+template <class F>
+double median_ns_per_call(F call, int calls) {
+  return alternating_medians({[&] { for (int i = 0; i < calls; ++i) call(i); }}, 15)[0] / calls;
 }
 
 // Median ns per call of each step function, in alternation.
@@ -174,7 +168,7 @@ double ulps(double a, double b) {
 // 8-wide libmvec functions (as on the hosts measured here), within the
 // batch path's few ulp when it chose other ones. Empty without AVX-512.
 std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r) {
-  if (!rv::bench::have_avx512()) return "";
+  if (!__builtin_cpu_supports("avx512f")) return "";
   const int n = 1024, passes = 100;
   std::vector<double> soa = to_soa(in, r.slot_count(), n);
   std::vector<double> jit_out(r.output_count() * n), hand_out(jit_out.size());

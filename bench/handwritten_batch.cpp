@@ -39,8 +39,6 @@ RV_AVX512 inline __m512d clip(__m512d x, double lo, double hi) {
 
 }  // namespace
 
-bool have_avx512() { return __builtin_cpu_supports("avx512f"); }
-
 // Driving slots: speed 6, collision 7, min_pos 8, action_list 12..15.
 RV_AVX512 void box13_avx512_batch(const double* soa, double* out, long n) {
   for (long i = 0; i < n; i += 8) {

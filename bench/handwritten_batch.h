@@ -9,12 +9,10 @@
 
 namespace rv::bench {
 
-// True when this CPU can run box13_avx512_batch.
-bool have_avx512();
-
 // The driving reward of box 13 over `n` environments (a multiple of 8) in
 // struct-of-arrays layout: slot s of environment i at soa[s * n + i], and
 // output k (0 the total, then the five components) at out[k * n + i].
+// Call only when the CPU has AVX-512F.
 void box13_avx512_batch(const double* soa, double* out, long n);
 
 }  // namespace rv::bench
