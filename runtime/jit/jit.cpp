@@ -68,9 +68,12 @@ llvm::orc::JITTargetMachineBuilder machine_for(OptLevel level) {
 // report` names the reward functions instead of showing unknown addresses
 // (docs/runtime.md). Read once, when the first JIT is made.
 llvm::JITEventListener* perf_listener() {
-  const char* flag = std::getenv("REVOLVEC_JIT_PERF");
-  if (!flag || std::string(flag) != "1") return nullptr;
-  return llvm::JITEventListener::createPerfJITEventListener();
+  static llvm::JITEventListener* const listener = [] {
+    const char* flag = std::getenv("REVOLVEC_JIT_PERF");
+    bool on = flag != nullptr && std::string(flag) == "1";
+    return on ? llvm::JITEventListener::createPerfJITEventListener() : nullptr;
+  }();
+  return listener;
 }
 
 // One JIT per optimisation level, created on first use; all compiles are

@@ -36,14 +36,10 @@ void MappingPool::give_back(llvm::sys::MemoryBlock block) {
   llvm::sys::MemoryBlock evicted;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (max_kept_ == 0) {
-      evicted = block;
-    } else {
-      if (kept_.size() == max_kept_) {
-        evicted = kept_.front();
-        kept_.pop_front();
-      }
-      kept_.push_back(block);
+    kept_.push_back(block);
+    if (kept_.size() > max_kept_) {  // the oldest goes (the block itself when max_kept_ is 0)
+      evicted = kept_.front();
+      kept_.pop_front();
     }
   }
   if (evicted.base() != nullptr) llvm::sys::Memory::releaseMappedMemory(evicted);

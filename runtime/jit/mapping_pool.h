@@ -4,7 +4,7 @@
 // mmap, a page fault on the first touch of each page (three per program),
 // and an munmap when the program was freed. On the virtual machines this
 // project is measured on, those cost about 35 us of system time per
-// compile, and compile latency p50 was 3-10% higher (docs/runtime.md). A
+// compile, and compile latency p50 was 2.5-6% higher (docs/runtime.md). A
 // freed program's mapping now goes to this pool, and the next program of
 // the same size takes it: one mprotect back to read+write, its pages
 // already present.
