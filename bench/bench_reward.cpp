@@ -162,18 +162,10 @@ double ulps(double a, double b) {
   return std::fabs(a - b) / (std::nextafter(std::fabs(a), HUGE_VAL) - std::fabs(a));
 }
 
-// Box 13 at N = 1024, in alternation: the JIT's batch entry against the same
-// reward hand-written with AVX-512 intrinsics. The hand-written outputs must
-// first agree with the JIT's: bit for bit when the JIT called the same
-// 8-wide libmvec functions (as on the hosts measured here), within the
-// batch path's few ulp when it chose other ones. Empty without AVX-512.
-std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::CompiledReward& r) {
-  if (!__builtin_cpu_supports("avx512f")) return "";
-  const int n = 1024, passes = 100;
-  std::vector<double> soa = to_soa(in, r.slot_count(), n);
-  std::vector<double> jit_out(r.output_count() * n), hand_out(jit_out.size());
-  r.evaluate_batch(soa.data(), jit_out.data(), n, n);
-  rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n);
+// The JIT's batch outputs against the hand-written ones for the same
+// input: "bit for bit" when equal, "within K ulp" up to the batch path's
+// few ulp (another host's vector calls), and the bench stops beyond that.
+std::string agreement(const std::vector<double>& jit_out, const std::vector<double>& hand_out, int n) {
   double worst = 0;
   for (std::size_t k = 0; k < jit_out.size(); ++k) {
     worst = std::max(worst, ulps(jit_out[k], hand_out[k]));
@@ -182,20 +174,46 @@ std::string box13_against_hand(const std::vector<std::vector<double>>& in, const
                        k / n, k % n, hand_out[k], jit_out[k]));
     }
   }
-  std::string agreement = worst == 0 ? "outputs checked equal bit for bit" : fmt::format("outputs within {:.0f} ulp", worst);
-  // Both write into the same buffer, so that both see the same placement of
+  return worst == 0 ? "bit for bit" : fmt::format("within {:.0f} ulp", worst);
+}
+
+// Box 13 at N = 1024, in alternation: the JIT's batch entry against the same
+// reward hand-written with AVX-512 intrinsics, once with exp written out
+// (batch_exp.h, the JIT's default) and once with libmvec's 8-wide exp
+// (CompileOptions::inline_exp off). Each pair's outputs must first agree.
+// Empty without AVX-512.
+std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::checked::Program& p) {
+  if (!__builtin_cpu_supports("avx512f")) return "";
+  const int n = 1024, passes = 100;
+  rv::CompileOptions mvec_options;
+  mvec_options.inline_exp = false;
+  const rv::CompiledReward written = rv::compile_reward(p), mvec = rv::compile_reward(p, mvec_options);
+  std::vector<double> soa = to_soa(in, written.slot_count(), n);
+  std::vector<double> jit_out(written.output_count() * n), hand_out(jit_out.size());
+  std::string agree[2];
+  for (int libmvec = 0; libmvec < 2; ++libmvec) {
+    (libmvec ? mvec : written).evaluate_batch(soa.data(), jit_out.data(), n, n);
+    rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n, libmvec);
+    agree[libmvec] = agreement(jit_out, hand_out, n);
+  }
+  // All write into the same buffer, so that all see the same placement of
   // loads against stores (with separate buffers the ratio moved between
   // 0.7 and 1.1 from run to run).
   double* out = jit_out.data();
-  std::vector<double> ns = alternating_medians(
-      {[&] { for (int p = 0; p < passes; ++p) r.evaluate_batch(soa.data(), out, n, n); },
-       [&] { for (int p = 0; p < passes; ++p) rv::bench::box13_avx512_batch(soa.data(), out, n); }},
-      31);
-  double jit = ns[0] / passes / n, hand = ns[1] / passes / n;
-  return fmt::format("\nBox 13 at N = 1024, in alternation: JIT O2 {:.2f} ns, the same reward hand-written\n"
-                     "with AVX-512 intrinsics and 8-wide libmvec calls (g++ -O2, {})\n"
-                     "{:.2f} ns per environment; JIT / hand-written {:.2f}.\n",
-                     jit, agreement, hand, jit / hand);
+  auto jit = [&](const rv::CompiledReward& r) {
+    return [&] { for (int q = 0; q < passes; ++q) r.evaluate_batch(soa.data(), out, n, n); };
+  };
+  auto hand = [&](bool libmvec) {
+    return [&, libmvec] { for (int q = 0; q < passes; ++q) rv::bench::box13_avx512_batch(soa.data(), out, n, libmvec); };
+  };
+  std::vector<double> ns = alternating_medians({jit(written), hand(false), jit(mvec), hand(true)}, 31);
+  for (double& x : ns) x /= passes * n;
+  return fmt::format("\nBox 13 at N = 1024, ns per environment, in alternation, against the same reward\n"
+                     "hand-written with AVX-512 intrinsics (g++ -O2), by how exp is computed:\n\n"
+                     "| exp | JIT O2 | hand-written | JIT / hand-written | outputs |\n|---|---|---|---|---|\n"
+                     "| written out (batch_exp.h, the default) | {:.2f} | {:.2f} | {:.2f} | {} |\n"
+                     "| libmvec 8-wide calls (inline_exp off) | {:.2f} | {:.2f} | {:.2f} | {} |\n",
+                     ns[0], ns[1], ns[0] / ns[1], agree[0], ns[2], ns[3], ns[2] / ns[3], agree[1]);
 }
 
 struct Latency {
@@ -211,8 +229,9 @@ Latency percentiles(std::vector<double> ms) {
 // program, which changes its checked form and so defeats the compile cache.
 // `batch_ms`, when given, gets the time of each program's first batched
 // call (one environment), which compiles the batch entry.
-Latency compile_latency(const std::string& text, rv::OptLevel level, int count,
+Latency compile_latency(const std::string& text, rv::CompileOptions options, int count,
                         std::vector<double>* batch_ms = nullptr) {
+  rv::OptLevel level = options.opt;
   std::vector<double> ms;
   for (int k = 0; k < count; ++k) {
     auto t0 = Clock::now();
@@ -220,7 +239,7 @@ Latency compile_latency(const std::string& text, rv::OptLevel level, int count,
     fo.lint = false;
     rv::checked::Program p = checked("b.rv", text, fo);
     p.name += std::to_string(k) + (level == rv::OptLevel::O0 ? "a" : "b");
-    rv::CompiledReward c = rv::compile_reward(p, {level});
+    rv::CompiledReward c = rv::compile_reward(p, options);
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (batch_ms) {
       std::vector<double> in(c.slot_count(), 0.5), out(c.output_count());
@@ -241,7 +260,7 @@ int compile_only(const std::string& dir, int rounds, const std::string& level) {
     for (rv::OptLevel l : {rv::OptLevel::O0, rv::OptLevel::O2}) {
       const char* name = l == rv::OptLevel::O0 ? "O0" : "O2";
       if (!level.empty() && level != name) continue;
-      Latency lat = compile_latency(text, l, rounds);
+      Latency lat = compile_latency(text, {l}, rounds);
       std::printf("| %s | %s | %.2f | %.2f |\n", rw.label, name, lat.p50_ms, lat.p95_ms);
     }
   }
@@ -289,27 +308,31 @@ int main(int argc, char** argv) {
                                 per_env_batched(in, o2, 1), per_env_batched(in, o2, 64),
                                 per_env_batched(in, o2, 1024), cell(py, rw.file, "batched_64_ns"),
                                 cell(py, rw.file, "batched_1024_ns"));
-    if (rw.handwritten == rv::bench::box13_handwritten) box13_note = box13_against_hand(in, o2);
-    std::vector<double> batch_ms;
-    Latency l0 = compile_latency(text, rv::OptLevel::O0, 60);
-    Latency l2 = compile_latency(text, rv::OptLevel::O2, 60, &batch_ms);
-    Latency lb = percentiles(batch_ms);
-    latency_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", rw.label,
-                                l0.p50_ms, l0.p95_ms, l2.p50_ms, l2.p95_ms, lb.p50_ms, lb.p95_ms);
+    if (rw.handwritten == rv::bench::box13_handwritten) box13_note = box13_against_hand(in, p);
+    std::vector<double> batch_ms, mvec_batch_ms;
+    Latency l0 = compile_latency(text, {rv::OptLevel::O0}, 60);
+    Latency l2 = compile_latency(text, {rv::OptLevel::O2}, 60, &batch_ms);
+    rv::CompileOptions mvec;
+    mvec.inline_exp = false;
+    compile_latency(text, mvec, 30, &mvec_batch_ms);
+    Latency lb = percentiles(batch_ms), lm = percentiles(mvec_batch_ms);
+    latency_rows += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", rw.label,
+                                l0.p50_ms, l0.p95_ms, l2.p50_ms, l2.p95_ms, lb.p50_ms, lb.p95_ms, lm.p50_ms);
   }
-  std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, libmvec)\n\n");
+  std::printf("\n### ns per environment, batched (JIT O2, struct of arrays, vector math)\n\n");
   std::printf("| reward | N = 1 | N = 64 | N = 1024 | numpy N = 64 | numpy N = 1024 |\n|---|---|---|---|---|---|\n%s",
               batched_rows.c_str());
   std::printf("%s", box13_note.c_str());
   if (__builtin_cpu_supports("avx2")) {
     std::printf("\nFloor for box 13 at N = 1024: its three exp and one sqrt per environment through\n"
                 "libmvec's vector calls, nothing else: AVX2 (4 wide) %.2f ns", exp3_sqrt_floor_ns(1024, 4));
-    if (__builtin_cpu_supports("avx512f")) std::printf(", AVX-512 (8 wide, what the JIT uses here) %.2f ns", exp3_sqrt_floor_ns(1024, 8));
+    if (__builtin_cpu_supports("avx512f")) std::printf(", AVX-512 (8 wide, what the JIT calls with inline_exp off) %.2f ns", exp3_sqrt_floor_ns(1024, 8));
     std::printf(" per environment.\n");
   }
   std::printf("\n### compile latency, source text to callable (ms, after the first compile)\n\n");
-  std::printf("The step entry; the batch entry is compiled on the first batched call (last two columns, O2).\n\n");
-  std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 | O2 batch entry p50 | p95 |\n"
-              "|---|---|---|---|---|---|---|\n%s", latency_rows.c_str());
+  std::printf("The step entry; the batch entry is compiled on the first batched call (last three columns, O2;\n"
+              "the last with libmvec's exp instead of the written-out one).\n\n");
+  std::printf("| reward | O0 p50 | O0 p95 | O2 p50 | O2 p95 | O2 batch entry p50 | p95 | libmvec exp p50 |\n"
+              "|---|---|---|---|---|---|---|---|\n%s", latency_rows.c_str());
   return 0;
 }

@@ -1,5 +1,5 @@
 # What runs a checked reward program: the reference interpreter, the LLVM
-# ORC JIT (all LLVM code is in jit/codegen.cpp, jit/jit.cpp,
+# ORC JIT (all LLVM code is in jit/batch_exp.cpp, jit/codegen.cpp, jit/jit.cpp,
 # jit/mapping_pool.cpp, jit/object_compiler.cpp, jit/program_memory.cpp and
 # jit/vector_library.cpp), the non-finite policy and the component
 # statistics.
@@ -11,6 +11,7 @@ add_library(rv_runtime STATIC
   nonfinite.cpp
   stats/component_stats.cpp
   reward_evaluator.cpp
+  jit/batch_exp.cpp
   jit/codegen.cpp
   jit/jit.cpp
   jit/object_compiler.cpp

@@ -13,6 +13,7 @@ add_executable(rv_tests
   unit/docs_test.cpp
   unit/runtime_test_support.cpp
   unit/differential_test.cpp
+  unit/batch_exp_test.cpp
   unit/paper_rewards_test.cpp
   unit/program_memory_test.cpp
   unit/object_compiler_test.cpp

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "runtime/jit/batch_exp.h"
 #include "runtime/semantics.h"
 
 namespace rv::jit {
@@ -60,12 +61,13 @@ class BodyEmitter {
   // (the step entry; the batch entry keeps selects so that its loop can be
   // vectorised). Either way both arms mean the same: expressions are pure.
   // `fast_isel`: avoid the operations x86 FastISel cannot select (see
-  // plain_unary), for O0 (codegen.h). A function of
-  // two arguments is the step entry itself, with stride 1.
+  // plain_unary), for O0 (codegen.h). `inline_exp`: exp as batch_exp.h's
+  // plain operations instead of a libm call. A function of two arguments is
+  // the step entry itself, with stride 1.
   BodyEmitter(llvm::Module& m, llvm::Function* fn, const checked::Program& p, bool branch_selects,
-              bool fast_isel)
+              bool fast_isel, bool inline_exp)
       : m_(m), ctx_(m.getContext()), b_(ctx_), fn_(fn), program_(p), branch_selects_(branch_selects),
-        fast_isel_(fast_isel), f64_(llvm::Type::getDoubleTy(ctx_)),
+        fast_isel_(fast_isel), inline_exp_(inline_exp), f64_(llvm::Type::getDoubleTy(ctx_)),
         i64_(llvm::Type::getInt64Ty(ctx_)), i1_(llvm::Type::getInt1Ty(ctx_)) {
     auto* entry = llvm::BasicBlock::Create(ctx_, "entry", fn_);
     b_.SetInsertPoint(entry);
@@ -100,6 +102,7 @@ class BodyEmitter {
   const checked::Program& program_;
   bool branch_selects_;
   bool fast_isel_;
+  bool inline_exp_;
   llvm::Type* f64_;
   llvm::Type* i64_;
   llvm::Type* i1_;
@@ -141,6 +144,7 @@ class BodyEmitter {
     }
     return f;
   }
+  Value* exp(Value* x) { return inline_exp_ ? emit_batch_exp(b_, x) : call1("exp", x); }
   Value* call1(const char* name, Value* x) { return b_.CreateCall(libm(name, 1), {x}); }
   Value* call2(const char* name, Value* x, Value* y) { return b_.CreateCall(libm(name, 2), {x, y}); }
   Value* intrinsic1(llvm::Intrinsic::ID id, Value* x) {
@@ -587,7 +591,7 @@ class BodyEmitter {
 
   Value* float_builtin(BuiltinId id, const std::vector<Value*>& x) {
     switch (id) {
-      case BuiltinId::Exp: return call1("exp", x[0]);
+      case BuiltinId::Exp: return exp(x[0]);
       case BuiltinId::Expm1: return call1("expm1", x[0]);
       case BuiltinId::Log: return call1("log", x[0]);
       case BuiltinId::Log1p: return call1("log1p", x[0]);
@@ -600,9 +604,9 @@ class BodyEmitter {
                                b_.CreateSelect(b_.CreateFCmpOLT(x[0], f64(0.0)), f64(-1.0), x[0]));
       case BuiltinId::Tanh: return call1("tanh", x[0]);
       case BuiltinId::Sigmoid:  // sem::sigmoid
-        return b_.CreateFDiv(f64(1.0), b_.CreateFAdd(f64(1.0), call1("exp", b_.CreateFNeg(x[0]))));
+        return b_.CreateFDiv(f64(1.0), b_.CreateFAdd(f64(1.0), exp(b_.CreateFNeg(x[0]))));
       case BuiltinId::Softplus: {  // sem::softplus
-        Value* tail = call1("log1p", call1("exp", b_.CreateFNeg(intrinsic1(llvm::Intrinsic::fabs, x[0]))));
+        Value* tail = call1("log1p", exp(b_.CreateFNeg(intrinsic1(llvm::Intrinsic::fabs, x[0]))));
         return b_.CreateFAdd(fmax(x[0], f64(0.0)), tail);
       }
       case BuiltinId::Relu: return fmax(x[0], f64(0.0));
@@ -665,18 +669,18 @@ void emit_batch(llvm::Module& m, llvm::Function* body, const std::string& prefix
 }  // namespace
 
 LoweredModule build_module(const checked::Program& program, llvm::LLVMContext& context,
-                           const std::string& prefix, Entry entry, bool fast_isel) {
+                           const std::string& prefix, Entry entry, bool fast_isel, bool inline_exp) {
   auto m = std::make_unique<llvm::Module>(prefix, context);
   bool has_loops = false;
   llvm::Type* ptr = llvm::PointerType::getUnqual(context);
   if (entry == Entry::Step) {
     llvm::Function* step = declare(*m, prefix + "_step", {ptr, ptr}, false);
-    has_loops = BodyEmitter(*m, step, program, true, fast_isel).emit();
+    has_loops = BodyEmitter(*m, step, program, true, fast_isel, false).emit();
   } else {
     llvm::Function* body =
         declare(*m, prefix + "_body", {ptr, ptr, llvm::Type::getInt64Ty(context)}, true);
     body->addFnAttr(llvm::Attribute::AlwaysInline);
-    BodyEmitter(*m, body, program, false, fast_isel).emit();
+    BodyEmitter(*m, body, program, false, fast_isel, inline_exp).emit();
     emit_batch(*m, body, prefix);
     has_loops = true;
   }

@@ -14,6 +14,9 @@
 // which the loop vectoriser can turn into SIMD code. Every operation mirrors
 // runtime/semantics.h.
 //
+// `inline_exp` (batch entry only, for a loop the vectoriser will widen)
+// writes exp out as batch_exp.h's plain operations instead of calling libm.
+//
 // `fast_isel` (for O0, which runs no IR passes) spells the few operations
 // x86 FastISel cannot select (fabs, floor, copysign, frem, saturating
 // conversion, ...) with instructions and libm calls it can, with the same
@@ -45,6 +48,7 @@ struct LoweredModule {
 };
 
 LoweredModule build_module(const checked::Program& program, llvm::LLVMContext& context,
-                           const std::string& prefix, Entry entry, bool fast_isel = false);
+                           const std::string& prefix, Entry entry, bool fast_isel = false,
+                           bool inline_exp = false);
 
 }  // namespace rv::jit

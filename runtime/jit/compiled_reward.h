@@ -25,9 +25,14 @@ enum class OptLevel { O0, O2 };
 
 struct CompileOptions {
   OptLevel opt = OptLevel::O2;  // O0: fastest compile (checks, `revolvec eval`); O2: training
-  // Let the batch entry call libmvec's vector exp/log/sin/cos (faster, within
-  // a few ulp of libm); the step entry always calls scalar libm.
+  // Let the batch entry use vector math at O2: libmvec's vector log, sin,
+  // cos, tanh, ... (within 4 ulp of libm) and exp as below. The step entry
+  // always calls scalar libm.
   bool vector_math = true;
+  // With vector_math: the batch entry's exp written out as plain operations
+  // (runtime/jit/batch_exp.h: within 1 ulp of libm, no call, the same bits
+  // in every lane) instead of libmvec's vector exp.
+  bool inline_exp = true;
   // O2 only: run the step entry through LLVM's whole per-module O2 pipeline
   // instead of jit.cpp's short step pipelines. Slower to compile, and no
   // faster on the paper's programs; bench_pipeline compares the two.

@@ -227,7 +227,8 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
                                     const CompileOptions& o) {
   Engine& e = Engine::get();
   llvm::TargetMachine& tm = e.machine(o.opt);
-  LoweredModule lowered = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0);
+  bool inline_exp = entry == Entry::Batch && o.opt == OptLevel::O2 && o.vector_math && o.inline_exp;
+  LoweredModule lowered = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0, inline_exp);
   std::unique_ptr<llvm::Module> m = std::move(lowered.module);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
@@ -242,6 +243,7 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
 
 std::string cache_key(const checked::Program& p, const CompileOptions& o) {
   return std::string(o.opt == OptLevel::O0 ? "O0" : "O2") + (o.vector_math ? " mvec" : "") +
+         (o.inline_exp ? " iexp" : "") +
          (o.whole_pipeline ? " whole\n" : "\n") + checked::dump(p);
 }
 

@@ -1,8 +1,8 @@
 // Differential tests of the JIT against the reference interpreter, on
 // random well-typed programs and random inputs (including 0, -0,
 // subnormals, huge values, inf and NaN): the per-step path agrees bit for
-// bit at O0 and O2; the batched path agrees within a few ulp (libmvec's
-// vector exp/log/sin/cos differ from scalar libm in the last bits). Also
+// bit at O0 and O2; the batched path agrees within a few ulp (its exp and
+// libmvec's vector log/sin/cos differ from scalar libm in the last bits). Also
 // the shape of the code: O0 IR that FastISel selects, the small code
 // model, short vector operations written out.
 // REVOLVEC_DIFF_PROGRAMS sets the number of programs per schema (default
@@ -99,20 +99,24 @@ TEST_CASE("the batched path with scalar libm agrees with the step path bit for b
   }
 }
 
-// With libmvec the batch entry's exp, log, sin, cos, tanh, atan, atan2,
-// expm1, log1p, log2 and log10 are vector functions (4 or, on AVX-512
-// hosts, 8 wide) that differ from scalar libm by at most a few ulp; measured
+// With libmvec the batch entry's log, sin, cos, tanh, atan, atan2, expm1,
+// log1p, log2 and log10 are vector functions (4 or, on AVX-512 hosts, 8
+// wide) that differ from scalar libm by at most a few ulp, and its exp is
+// batch_exp.h's (batch_exp_test.cpp covers it over its whole range); measured
 // here per function over inputs across their whole useful range.
 TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
   struct Case {
     const char* call;  // over `speed`
     bool positive;     // needs x > 0: spread over many decades instead
+    bool libmvec;      // calls a libmvec function (exp and sigmoid need none)
   };
-  const Case cases[] = {{"exp(speed)", false},    {"log(speed)", true},      {"sin(speed)", false},
-                        {"cos(speed)", false},    {"sigmoid(speed)", false}, {"softplus(speed)", false},
-                        {"tanh(speed)", false},   {"atan(speed)", false},    {"atan2(speed, 0.7)", false},
-                        {"atan2(-1.5, speed)", false}, {"expm1(speed)", false}, {"log1p(speed)", true},
-                        {"log2(speed)", true},    {"log10(speed)", true}};
+  const Case cases[] = {{"exp(speed)", false, false},     {"log(speed)", true, true},
+                        {"sin(speed)", false, true},      {"cos(speed)", false, true},
+                        {"sigmoid(speed)", false, false}, {"softplus(speed)", false, true},
+                        {"tanh(speed)", false, true},     {"atan(speed)", false, true},
+                        {"atan2(speed, 0.7)", false, true}, {"atan2(-1.5, speed)", false, true},
+                        {"expm1(speed)", false, true},    {"log1p(speed)", true, true},
+                        {"log2(speed)", true, true},      {"log10(speed)", true, true}};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-700.0, 700.0);
   const int n = 1024;
@@ -140,9 +144,9 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
     CAPTURE(call);
     MESSAGE(call << ": worst " << worst << " ulp");
     CHECK(worst <= 4);
-    // ... and the batch entry did call a vector function (where libmvec has
-    // one; sigmoid and softplus go through exp and log1p).
-    CHECK(emit_llvm_ir(*r.checked).find("@_ZGV") != std::string::npos);
+    // ... and the batch entry did call a vector function where it should
+    // (softplus goes through log1p).
+    CHECK((emit_llvm_ir(*r.checked).find("@_ZGV") != std::string::npos) == c.libmvec);
   }
 }
 

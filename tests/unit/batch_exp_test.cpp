@@ -1,0 +1,136 @@
+// The batch entry's exp (runtime/jit/batch_exp.h): the method against
+// glibc's exp over its whole range, the JIT's vector loop against the
+// method bit for bit (every lane and the scalar remainder), and what that
+// buys: a batched environment's result does not depend on N or on its place.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "compiler/frontend.h"
+#include "envs/schemas.h"
+#include "runtime/jit/batch_exp.h"
+#include "runtime/jit/compiled_reward.h"
+#include "tests/unit/runtime_test_support.h"
+#include "tests/unit/test_support.h"
+
+namespace rv::test {
+namespace {
+
+using jit::batch_exp_reference;
+
+// Inputs over the whole range and its edges: every result class (normal,
+// subnormal, 0, inf, exactly 1) and the special values.
+std::vector<double> exp_inputs(int random_count) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, -1e-300, 4.9e-324, -4.9e-324,
+                            709.782712893384, 709.7827128933841, 709.79, 710.0, 710.5, 1e300, inf,
+                            -708.3964185322641, -708.4, -745.1332191019411, -745.2, -746.0, -1e300,
+                            -inf, std::numeric_limits<double>::quiet_NaN(), -std::nan("")};
+  for (int k = -1100; k <= 1100; ++k) xs.push_back(k * 0.6931471805599453);  // near k ln 2
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> whole(-746.0, 710.0), subnormal(-745.2, -708.3),
+      top(700.0, 709.8), small(-1e-3, 1e-3);
+  for (int i = 0; i < random_count; ++i) {
+    xs.push_back(whole(rng));
+    if (i % 8 == 0) xs.push_back(subnormal(rng));
+    if (i % 8 == 1) xs.push_back(top(rng));
+    if (i % 8 == 2) xs.push_back(small(rng));
+  }
+  return xs;
+}
+
+TEST_CASE("the batch exp is within 1 ulp of glibc's exp over its whole range") {
+  uint64_t worst = 0;
+  double worst_at = 0;
+  long differing = 0;
+  std::vector<double> xs = exp_inputs(2'000'000);
+  for (double x : xs) {
+    double want = std::exp(x), got = batch_exp_reference(x);
+    if (std::isnan(want)) {
+      REQUIRE_MESSAGE(std::isnan(got), x);
+      continue;
+    }
+    uint64_t d = ulp_distance(want, got);
+    differing += d != 0;
+    if (d > worst) worst = d, worst_at = x;
+  }
+  MESSAGE("worst " << worst << " ulp at x = " << worst_at << "; " << differing << " of " << xs.size()
+                   << " inputs differ from glibc in the last bit");
+  CHECK(worst <= 1);
+  CHECK(batch_exp_reference(0.0) == 1.0);
+  CHECK(batch_exp_reference(-0.0) == 1.0);
+  CHECK(batch_exp_reference(710.0) == std::numeric_limits<double>::infinity());
+  CHECK(batch_exp_reference(-746.0) == 0.0);
+  CHECK(batch_exp_reference(-745.1332191019411) == 4.9e-324);  // the least subnormal
+}
+
+CompiledReward compile_text(const std::string& text, CompileOptions options = {}) {
+  FrontendResult r = check(text);
+  REQUIRE(r.ok());
+  return compile_reward(*r.checked, options);
+}
+
+const char* kExpOfSpeed = "reward r for driving(speed: float) {\n    component c = exp(speed)\n}\n";
+
+TEST_CASE("the JIT's batched exp computes the method bit for bit, in every lane and the remainder") {
+  CompiledReward jit = compile_text(kExpOfSpeed);
+  std::vector<double> xs = exp_inputs(20'000);
+  const long n = static_cast<long>(xs.size());  // not a multiple of the vector width
+  REQUIRE(n % 8 != 0);
+  std::vector<double> in(19 * static_cast<std::size_t>(n), 0.0), out(2 * static_cast<std::size_t>(n));
+  std::copy(xs.begin(), xs.end(), in.begin() + 6 * n);
+  jit.evaluate_batch(in.data(), out.data(), n, n);
+  for (long i = 0; i < n; ++i) {
+    REQUIRE_MESSAGE(same_value(batch_exp_reference(xs[i]), out[n + i]), "x = " << xs[i] << " at " << i);
+  }
+}
+
+TEST_CASE("the batch entry's exp is inline; without inline_exp it is libmvec's") {
+  FrontendResult r = check(kExpOfSpeed);
+  REQUIRE(r.ok());
+  std::string ir = emit_llvm_ir(*r.checked);
+  std::string batch = ir.substr(ir.find("define void @reward_batch"));
+  CHECK(batch.find("@exp(") == std::string::npos);
+  CHECK(batch.find("_exp(") == std::string::npos);
+  CHECK(batch.find("@llvm.fma.v") != std::string::npos);  // the method, vectorised
+  CHECK(ir.substr(0, ir.find("define void @reward_batch")).find("@exp(") != std::string::npos);
+  CompileOptions libmvec;
+  libmvec.inline_exp = false;
+  std::string mvec = emit_llvm_ir(*r.checked, libmvec);
+  CHECK(mvec.substr(mvec.find("define void @reward_batch")).find("_exp(") != std::string::npos);
+}
+
+// Box 13 uses exp, sqrt and arithmetic only: with the batch exp, each
+// environment gets the same bits at N = 1 (the scalar loop) as in a batch of
+// 1024 (the vector loop), and the same bits wherever it sits.
+TEST_CASE("a batched environment's result does not depend on N or on its place") {
+  FrontendResult r = check(read_file(std::string(REVOLVEC_SOURCE_DIR) +
+                                     "/examples/paper/box13_revolve_driving.rv"));
+  REQUIRE(r.ok());
+  CompiledReward jit = compile_reward(*r.checked);
+  const Schema& schema = *envs::builtin_schemas().find("driving");
+  const long n = 1024;
+  const std::size_t outs = jit.output_count(), slots = schema.slot_count;
+  std::mt19937_64 rng(5);
+  std::vector<double> in(slots * n), out(outs * n);
+  for (long i = 0; i < n; ++i) {
+    std::vector<double> env = random_slots(schema, rng);
+    for (std::size_t s = 0; s < slots; ++s) in[s * n + i] = env[s];
+  }
+  jit.evaluate_batch(in.data(), out.data(), n, n);
+  for (long i = 0; i < n; i += 7) {
+    std::vector<double> one_in(slots), one_out(outs);
+    for (std::size_t s = 0; s < slots; ++s) one_in[s] = in[s * n + i];
+    jit.evaluate_batch(one_in.data(), one_out.data(), 1, 1);
+    for (std::size_t k = 0; k < outs; ++k) {
+      REQUIRE_MESSAGE(same_value(one_out[k], out[k * n + i]), "env " << i << " output " << k);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rv::test
