@@ -10,6 +10,23 @@ set_source_files_properties(handwritten_rewards.cpp PROPERTIES COMPILE_OPTIONS "
 set_source_files_properties(handwritten_batch.cpp PROPERTIES COMPILE_OPTIONS "-O2;-ffp-contract=off")
 set_source_files_properties(mvec_floor.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mavx2;-mfma")
 target_link_libraries(bench_reward PRIVATE mvec)
+# The batched hand-written box 13 a second time, built by clang 16, whose
+# code generator is the JIT's (LLVM 16): g++ and clang make code of
+# different speed from the same intrinsics, and the JIT is compared with
+# the faster of the two. clang-16 is installed by scripts/setup.sh (for
+# fuzzing); without it the bench shows g++'s build only.
+find_program(REVOLVEC_CLANGXX clang++-16)
+if(REVOLVEC_CLANGXX)
+  set(clang_hand "${CMAKE_CURRENT_BINARY_DIR}/handwritten_batch_clang.o")
+  add_custom_command(OUTPUT "${clang_hand}"
+    COMMAND "${REVOLVEC_CLANGXX}" -std=c++20 -O2 -ffp-contract=off -fPIE "-I${PROJECT_SOURCE_DIR}"
+            -Dbox13_avx512_batch=box13_avx512_batch_clang
+            -c "${CMAKE_CURRENT_SOURCE_DIR}/handwritten_batch.cpp" -o "${clang_hand}"
+    DEPENDS handwritten_batch.cpp handwritten_batch.h "${PROJECT_SOURCE_DIR}/runtime/jit/batch_exp.h"
+    COMMENT "hand-written box 13 batch, clang 16" VERBATIM)
+  target_sources(bench_reward PRIVATE "${clang_hand}")
+  target_compile_definitions(bench_reward PRIVATE REVOLVEC_CLANG_HAND=1)
+endif()
 
 add_executable(bench_envs bench_envs.cpp)
 target_link_libraries(bench_envs PRIVATE rv_environments rv_render)

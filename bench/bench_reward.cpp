@@ -163,9 +163,9 @@ double ulps(double a, double b) {
 }
 
 // The JIT's batch outputs against the hand-written ones for the same
-// input: "bit for bit" when equal, "within K ulp" up to the batch path's
-// few ulp (another host's vector calls), and the bench stops beyond that.
-std::string agreement(const std::vector<double>& jit_out, const std::vector<double>& hand_out, int n) {
+// input: the largest difference in ulp, up to the batch path's few ulp
+// (another host's vector calls); the bench stops beyond that.
+double worst_ulps(const std::vector<double>& jit_out, const std::vector<double>& hand_out, int n) {
   double worst = 0;
   for (std::size_t k = 0; k < jit_out.size(); ++k) {
     worst = std::max(worst, ulps(jit_out[k], hand_out[k]));
@@ -174,46 +174,80 @@ std::string agreement(const std::vector<double>& jit_out, const std::vector<doub
                        k / n, k % n, hand_out[k], jit_out[k]));
     }
   }
-  return worst == 0 ? "bit for bit" : fmt::format("within {:.0f} ulp", worst);
+  return worst;
+}
+
+using HandBatch = void (*)(const double*, double*, long, bool);
+
+// The hand-written builds of box 13 batched: g++'s, and clang 16's when the
+// bench was built with it.
+std::vector<std::pair<const char*, HandBatch>> hand_builds() {
+  std::vector<std::pair<const char*, HandBatch>> builds = {{"g++", rv::bench::box13_avx512_batch}};
+#ifdef REVOLVEC_CLANG_HAND
+  builds.emplace_back("clang 16", rv::bench::box13_avx512_batch_clang);
+#endif
+  return builds;
+}
+
+// The table of box13_against_hand: per exp form, the JIT's time, each
+// hand-written build's, and the JIT's ratio to the fastest build.
+std::string hand_table(const std::vector<double>& ns, std::size_t builds, const std::string agree[2]) {
+  std::string head = "| exp | JIT O2 |", rule = "|---|---|";
+  for (const auto& build : hand_builds()) head += fmt::format(" hand-written, {} -O2 |", build.first), rule += "---|";
+  std::string text = fmt::format("\nBox 13 at N = 1024, ns per environment, in alternation, against the same reward\n"
+                                 "hand-written with AVX-512 intrinsics, by how exp is computed:\n\n"
+                                 "{} JIT / fastest hand-written | outputs |\n{}---|---|\n", head, rule);
+  const char* forms[2] = {"written out (batch_exp.h, the default)", "libmvec 8-wide calls (inline_exp off)"};
+  for (std::size_t f = 0; f < 2; ++f) {
+    const double* row = ns.data() + f * (builds + 1);
+    std::string cells;
+    for (std::size_t b = 1; b <= builds; ++b) cells += fmt::format(" {:.2f} |", row[b]);
+    double fastest = *std::min_element(row + 1, row + 1 + builds);
+    text += fmt::format("| {} | {:.2f} |{} {:.2f} | {} |\n", forms[f], row[0], cells, row[0] / fastest, agree[f]);
+  }
+  return text;
 }
 
 // Box 13 at N = 1024, in alternation: the JIT's batch entry against the same
-// reward hand-written with AVX-512 intrinsics, once with exp written out
-// (batch_exp.h, the JIT's default) and once with libmvec's 8-wide exp
-// (CompileOptions::inline_exp off). Each pair's outputs must first agree.
-// Empty without AVX-512.
+// reward hand-written with AVX-512 intrinsics (each build of it), once with
+// exp written out (batch_exp.h, the JIT's default) and once with libmvec's
+// 8-wide exp (CompileOptions::inline_exp off). Every pair's outputs must
+// first agree. Empty without AVX-512.
 std::string box13_against_hand(const std::vector<std::vector<double>>& in, const rv::checked::Program& p) {
   if (!__builtin_cpu_supports("avx512f")) return "";
   const int n = 1024, passes = 100;
   rv::CompileOptions mvec_options;
   mvec_options.inline_exp = false;
   const rv::CompiledReward written = rv::compile_reward(p), mvec = rv::compile_reward(p, mvec_options);
+  const auto builds = hand_builds();
   std::vector<double> soa = to_soa(in, written.slot_count(), n);
   std::vector<double> jit_out(written.output_count() * n), hand_out(jit_out.size());
   std::string agree[2];
   for (int libmvec = 0; libmvec < 2; ++libmvec) {
     (libmvec ? mvec : written).evaluate_batch(soa.data(), jit_out.data(), n, n);
-    rv::bench::box13_avx512_batch(soa.data(), hand_out.data(), n, libmvec);
-    agree[libmvec] = agreement(jit_out, hand_out, n);
+    double worst = 0;
+    for (const auto& build : builds) {
+      build.second(soa.data(), hand_out.data(), n, libmvec);
+      worst = std::max(worst, worst_ulps(jit_out, hand_out, n));
+    }
+    agree[libmvec] = worst == 0 ? "bit for bit" : fmt::format("within {:.0f} ulp", worst);
   }
   // All write into the same buffer, so that all see the same placement of
   // loads against stores (with separate buffers the ratio moved between
   // 0.7 and 1.1 from run to run).
   double* out = jit_out.data();
-  auto jit = [&](const rv::CompiledReward& r) {
-    return [&] { for (int q = 0; q < passes; ++q) r.evaluate_batch(soa.data(), out, n, n); };
-  };
-  auto hand = [&](bool libmvec) {
-    return [&, libmvec] { for (int q = 0; q < passes; ++q) rv::bench::box13_avx512_batch(soa.data(), out, n, libmvec); };
-  };
-  std::vector<double> ns = alternating_medians({jit(written), hand(false), jit(mvec), hand(true)}, 31);
+  std::vector<std::function<void()>> runs;
+  for (int libmvec = 0; libmvec < 2; ++libmvec) {
+    const rv::CompiledReward& r = libmvec ? mvec : written;
+    runs.push_back([&soa, out, &r] { for (int q = 0; q < passes; ++q) r.evaluate_batch(soa.data(), out, n, n); });
+    for (const auto& build : builds) {
+      HandBatch f = build.second;
+      runs.push_back([&soa, out, f, libmvec] { for (int q = 0; q < passes; ++q) f(soa.data(), out, n, libmvec); });
+    }
+  }
+  std::vector<double> ns = alternating_medians(runs, 31);
   for (double& x : ns) x /= passes * n;
-  return fmt::format("\nBox 13 at N = 1024, ns per environment, in alternation, against the same reward\n"
-                     "hand-written with AVX-512 intrinsics (g++ -O2), by how exp is computed:\n\n"
-                     "| exp | JIT O2 | hand-written | JIT / hand-written | outputs |\n|---|---|---|---|---|\n"
-                     "| written out (batch_exp.h, the default) | {:.2f} | {:.2f} | {:.2f} | {} |\n"
-                     "| libmvec 8-wide calls (inline_exp off) | {:.2f} | {:.2f} | {:.2f} | {} |\n",
-                     ns[0], ns[1], ns[0] / ns[1], agree[0], ns[2], ns[3], ns[2] / ns[3], agree[1]);
+  return hand_table(ns, builds.size(), agree);
 }
 
 struct Latency {

@@ -48,7 +48,7 @@ RV_AVX512 inline __m512d written_out_exp(__m512d x) {
   r = _mm512_fmadd_pd(k, splat(-Exp::kLn2Lo), r);
   constexpr auto c = Exp::taylor();
   __m512d p = splat(c[Exp::kDegree]);
-#pragma GCC unroll 16  // g++ -O2 keeps the loop otherwise (4.0 against 3.4 ns per environment)
+#pragma GCC unroll 16  // g++ -O2 keeps the loop otherwise (4.0 against 3.7 ns per environment)
   for (int i = Exp::kDegree - 1; i >= 0; --i) p = _mm512_fmadd_pd(p, r, splat(c[i]));
   __m512d k1 = _mm512_roundscale_pd(_mm512_mul_pd(k, splat(0.5)), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
   __m512d y = _mm512_mul_pd(_mm512_mul_pd(p, power_of_two(k1)), power_of_two(_mm512_sub_pd(k, k1)));
