@@ -262,17 +262,20 @@ Latency percentiles(std::vector<double> ms) {
 // Source text to callable: parse, check, lower, JIT. Each round renames the
 // program, which changes its checked form and so defeats the compile cache.
 // `batch_ms`, when given, gets the time of each program's first batched
-// call (one environment), which compiles the batch entry.
+// call (one environment), which compiles the batch entry; those rounds are
+// for the batch entry only, since a 15-30 ms batch compile between step
+// compiles makes the next step compile 15-25% slower (docs/performance.md),
+// and training never compiles a batch entry.
 Latency compile_latency(const std::string& text, rv::CompileOptions options, int count,
                         std::vector<double>* batch_ms = nullptr) {
-  rv::OptLevel level = options.opt;
+  static int serial = 0;
   std::vector<double> ms;
   for (int k = 0; k < count; ++k) {
     auto t0 = Clock::now();
     rv::FrontendOptions fo;
     fo.lint = false;
     rv::checked::Program p = checked("b.rv", text, fo);
-    p.name += std::to_string(k) + (level == rv::OptLevel::O0 ? "a" : "b");
+    p.name += std::to_string(serial++);
     rv::CompiledReward c = rv::compile_reward(p, options);
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (batch_ms) {
@@ -345,7 +348,8 @@ int main(int argc, char** argv) {
     if (rw.handwritten == rv::bench::box13_handwritten) box13_note = box13_against_hand(in, p);
     std::vector<double> batch_ms, mvec_batch_ms;
     Latency l0 = compile_latency(text, {rv::OptLevel::O0}, 60);
-    Latency l2 = compile_latency(text, {rv::OptLevel::O2}, 60, &batch_ms);
+    Latency l2 = compile_latency(text, {rv::OptLevel::O2}, 60);
+    compile_latency(text, {rv::OptLevel::O2}, 30, &batch_ms);
     rv::CompileOptions mvec;
     mvec.inline_exp = false;
     compile_latency(text, mvec, 30, &mvec_batch_ms);
