@@ -94,6 +94,13 @@ class Generator {
   bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
   template <class T, std::size_t N>
   const T& one_of(const T (&items)[N]) { return items[static_cast<std::size_t>(pick(0, N - 1))]; }
+  // A function name from `allowed`, or from `all` when `allowed` is empty
+  // (then drawing exactly as one_of does, so default seeds keep their programs).
+  template <std::size_t N>
+  std::string function(const std::vector<std::string>& allowed, const char* const (&all)[N]) {
+    if (allowed.empty()) return one_of(all);
+    return allowed[static_cast<std::size_t>(pick(0, static_cast<int>(allowed.size()) - 1))];
+  }
   std::string fresh(const char* stem) { return stem + std::to_string(counter_++); }
 
   static Stmt stmt(decltype(Stmt::node) n) {
@@ -227,8 +234,8 @@ class Generator {
         return node(Binary{op, gen_float(depth - 1), std::move(rhs)});
       }
       case 2: return node(Unary{UnaryOp::Neg, gen_float(depth - 1)});
-      case 3: return call(one_of(kUnaryMath), list(gen_float(depth - 1)));
-      case 4: return call(one_of(kBinaryMath), list(gen_float(depth - 1), gen_float(depth - 1)));
+      case 3: return call(function(opt_.unary_math, kUnaryMath), list(gen_float(depth - 1)));
+      case 4: return call(function(opt_.binary_math, kBinaryMath), list(gen_float(depth - 1), gen_float(depth - 1)));
       case 5: {
         std::vector<ExprPtr> a = list(gen_float(depth - 1), gen_float(depth - 1));
         a.push_back(gen_float(depth - 1));
@@ -358,11 +365,11 @@ class Generator {
         return node(Binary{op, std::move(a), std::move(b)});
       }
       case 2: return node(Unary{UnaryOp::Neg, gen_vector(n, depth - 1)});
-      case 3: return call(one_of(kUnaryMath), list(gen_vector(n, depth - 1)));
+      case 3: return call(function(opt_.unary_math, kUnaryMath), list(gen_vector(n, depth - 1)));
       case 4: {
         ExprPtr a = gen_vector(n, depth - 1);
         ExprPtr b = chance(0.5) ? gen_float(depth - 1) : gen_vector(n, depth - 1);
-        return call(one_of(kBinaryMath), list(std::move(a), std::move(b)));
+        return call(function(opt_.binary_math, kBinaryMath), list(std::move(a), std::move(b)));
       }
       default: return conditional(Type::vector(n), depth);
     }

@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "compiler/schema/schema.h"
 #include "compiler/syntax/ast.h"
@@ -26,6 +28,11 @@ struct GeneratorOptions {
   int max_literal_vector = 4;  // longest vector literal
   double if_statement_probability = 0.3;
   double explicit_total_probability = 0.5;
+  // The unary and binary math functions to draw from (names as in the
+  // language); empty: all of them. A test narrows them to the functions a
+  // code path handles itself, e.g. the batch entry's written-out exp.
+  std::vector<std::string> unary_math;
+  std::vector<std::string> binary_math;
 };
 
 syntax::Program random_program(const Schema& schema, uint64_t seed,

@@ -132,5 +132,57 @@ TEST_CASE("a batched environment's result does not depend on N or on its place")
   }
 }
 
+// On random programs (the differential tests' generator, narrowed to math
+// functions that need no libmvec call, exp among few), with the
+// default options: where the batch entry calls no libmvec function (`**`
+// still calls pow), every lane and the scalar remainder run the same
+// operations, so each environment's outputs in a batch of 37 are those of
+// the same environment alone, through exp inside vector expressions,
+// reductions and conditionals.
+TEST_CASE("on random programs without libmvec calls, batched outputs do not depend on the place") {
+  GeneratorOptions generator;
+  generator.unary_math = {"exp", "exp", "sigmoid", "abs"};  // exp drawn half the time
+  generator.binary_math = {"hypot", "min", "max"};
+  std::mt19937_64 rng(23);
+  int checked_programs = 0, with_exp = 0, skipped = 0;
+  const long n = 37;
+  for (const Schema& schema : envs::builtin_schemas().all()) {
+    for (uint64_t seed = 3000; seed < 3060; ++seed) {
+      FrontendResult r = check_generated(schema, seed, generator);
+      REQUIRE(r.ok());
+      std::string ir = emit_llvm_ir(*r.checked);
+      std::string batch = ir.substr(ir.find("_batch("));
+      if (batch.find("@_ZGV") != std::string::npos) {
+        ++skipped;
+        continue;
+      }
+      ++checked_programs;
+      with_exp += batch.find("@llvm.fma.") != std::string::npos;
+      CompiledReward jit = compile_reward(*r.checked);
+      const std::size_t outs = jit.output_count(), slots = schema.slot_count;
+      std::vector<double> in(slots * n), out(outs * n);
+      for (long i = 0; i < n; ++i) {
+        std::vector<double> env = random_slots(schema, rng);
+        for (std::size_t s = 0; s < slots; ++s) in[s * n + i] = env[s];
+      }
+      jit.evaluate_batch(in.data(), out.data(), n, n);
+      for (long i = 0; i < n; ++i) {
+        std::vector<double> one_in(slots), one_out(outs);
+        for (std::size_t s = 0; s < slots; ++s) one_in[s] = in[s * n + i];
+        jit.evaluate_batch(one_in.data(), one_out.data(), 1, 1);
+        for (std::size_t k = 0; k < outs; ++k) {
+          REQUIRE_MESSAGE(same_value(one_out[k], out[k * n + i]),
+                          schema.name << " seed " << seed << " env " << i << " output " << k << "\n"
+                                      << r.source->text());
+        }
+      }
+    }
+  }
+  MESSAGE(checked_programs << " programs checked (" << with_exp << " with the written-out exp), " << skipped
+                           << " call libmvec");
+  CHECK(checked_programs >= 150);
+  CHECK(with_exp >= 60);  // 89 of 238 on 2026-12-14
+}
+
 }  // namespace
 }  // namespace rv::test

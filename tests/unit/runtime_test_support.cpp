@@ -10,8 +10,8 @@
 
 namespace rv::test {
 
-FrontendResult check_generated(const Schema& schema, uint64_t seed) {
-  syntax::Program p = random_program(schema, seed);
+FrontendResult check_generated(const Schema& schema, uint64_t seed, const GeneratorOptions& generator) {
+  syntax::Program p = random_program(schema, seed, generator);
   std::string text = syntax::print_program(p);
   SchemaLibrary lib;
   lib.add(schema);

@@ -11,12 +11,13 @@
 
 #include "compiler/checked/checked.h"
 #include "compiler/frontend.h"
+#include "compiler/generate/random_program.h"
 #include "compiler/schema/schema.h"
 
 namespace rv::test {
 
 // Prints a generated program and runs the front end on the text.
-FrontendResult check_generated(const Schema& schema, uint64_t seed);
+FrontendResult check_generated(const Schema& schema, uint64_t seed, const GeneratorOptions& generator = {});
 
 // One random slot array for `schema`, with special values mixed in.
 std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng);
