@@ -59,12 +59,9 @@ bool judge_one(httplib::Client& c, const std::string& token, int& judged) {
   return true;
 }
 
-}  // namespace
-
-TEST_CASE("human run: scripted evaluators judge every round through the API; the feedback reaches the LLM") {
-  std::vector<ScriptStep> script;
-  for (int k = 0; k < 8; ++k) script.push_back(reply(program(k)));
-  FakeLlmServer llm(script);
+// Two generations of three, LLM operator against `llm`, human feedback
+// with two comparisons per individual.
+RunConfig human_config(const FakeLlmServer& llm) {
   RunConfig c = fake_run_config("pendulum", 2, 3);
   c.op = OperatorKind::Llm;
   c.llm.base_url = llm.base_url();
@@ -73,6 +70,41 @@ TEST_CASE("human run: scripted evaluators judge every round through the API; the
   c.llm.timeout_seconds = 5;
   c.feedback.mode = FeedbackMode::Human;
   c.feedback.comparisons = 2;
+  return c;
+}
+
+struct Judging {
+  int judged = 0;  // judgements posted
+  int closed = 0;  // rounds the admin closed
+};
+
+// The evaluators judge whatever is on offer; when nothing is, the admin
+// closes the open round once it is complete. Until the loop is `done`, or
+// bounded: 5 minutes at least, more with slow answers.
+Judging judge_until_done(httplib::Client& client, const std::vector<Evaluator>& evs, const std::string& admin,
+                         const std::atomic<bool>& done) {
+  Judging j;
+  for (int step = 0; step < 6000 && !done; ++step) {
+    bool any = false;
+    for (const Evaluator& e : evs) any = judge_one(client, e.token, j.judged) || any;
+    if (any) continue;
+    json st = json::parse(client.Get("/api/admin/status", bearer(admin))->body);
+    if (!st["open_round"].is_null() && st["open_round"]["complete"].get<bool>()) {
+      CHECK(client.Post("/api/admin/close", bearer(admin), "", "application/json")->status == 200);
+      ++j.closed;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("human run: scripted evaluators judge every round through the API; the feedback reaches the LLM") {
+  std::vector<ScriptStep> script;
+  for (int k = 0; k < 8; ++k) script.push_back(reply(program(k)));
+  FakeLlmServer llm(script);
+  RunConfig c = human_config(llm);
   std::string dir = temp_dir("human_run");
   std::atomic<bool> done{false}, stop{false};
   LoopEnd end = LoopEnd::Stopped;
@@ -93,27 +125,16 @@ TEST_CASE("human run: scripted evaluators judge every round through the API; the
   }
   std::string admin = server.api().admin().token;
   httplib::Client client("127.0.0.1", port);
-  int judged = 0, closed = 0;
-  for (int step = 0; step < 6000 && !done; ++step) {  // bounded: 5 minutes at least, more with slow answers
-    bool any = false;
-    for (const Evaluator& e : evs) any = judge_one(client, e.token, judged) || any;
-    if (any) continue;
-    json st = json::parse(client.Get("/api/admin/status", bearer(admin))->body);
-    if (!st["open_round"].is_null() && st["open_round"]["complete"].get<bool>()) {
-      CHECK(client.Post("/api/admin/close", bearer(admin), "", "application/json")->status == 200);
-      ++closed;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  Judging judging = judge_until_done(client, evs, admin, done);
   stop = !done;  // gave up: end the loop instead of waiting for it forever
   loop.join();
   server.stop();
   serving.join();
   CHECK(end == LoopEnd::Finished);
-  CHECK(closed == 2);
+  CHECK(judging.closed == 2);
   RunDb db = RunDb::open(RunDir(dir).db_path());
   std::vector<Comparison> all = comparisons(db);
-  CHECK(static_cast<int>(all.size()) == judged);
+  CHECK(static_cast<int>(all.size()) == judging.judged);
   std::vector<Individual> g0 = db.generation(0);
   REQUIRE(g0.size() == 3);
   CHECK(*g0[0].fitness > *g0[2].fitness);  // the scripted judges prefer lower ids
