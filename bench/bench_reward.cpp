@@ -191,18 +191,19 @@ std::vector<std::pair<const char*, HandBatch>> hand_builds() {
 
 // The table of box13_against_hand: per exp form, the JIT's time, each
 // hand-written build's, and the JIT's ratio to the fastest build.
-std::string hand_table(const std::vector<double>& ns, std::size_t builds, const std::string agree[2]) {
+std::string hand_table(const std::vector<double>& ns, const std::vector<std::pair<const char*, HandBatch>>& builds,
+                       const std::string agree[2]) {
   std::string head = "| exp | JIT O2 |", rule = "|---|---|";
-  for (const auto& build : hand_builds()) head += fmt::format(" hand-written, {} -O2 |", build.first), rule += "---|";
+  for (const auto& build : builds) head += fmt::format(" hand-written, {} -O2 |", build.first), rule += "---|";
   std::string text = fmt::format("\nBox 13 at N = 1024, ns per environment, in alternation, against the same reward\n"
                                  "hand-written with AVX-512 intrinsics, by how exp is computed:\n\n"
                                  "{} JIT / fastest hand-written | outputs |\n{}---|---|\n", head, rule);
   const char* forms[2] = {"written out (batch_exp.h, the default)", "libmvec 8-wide calls (inline_exp off)"};
   for (std::size_t f = 0; f < 2; ++f) {
-    const double* row = ns.data() + f * (builds + 1);
+    const double* row = ns.data() + f * (builds.size() + 1);
     std::string cells;
-    for (std::size_t b = 1; b <= builds; ++b) cells += fmt::format(" {:.2f} |", row[b]);
-    double fastest = *std::min_element(row + 1, row + 1 + builds);
+    for (std::size_t b = 1; b <= builds.size(); ++b) cells += fmt::format(" {:.2f} |", row[b]);
+    double fastest = *std::min_element(row + 1, row + 1 + builds.size());
     text += fmt::format("| {} | {:.2f} |{} {:.2f} | {} |\n", forms[f], row[0], cells, row[0] / fastest, agree[f]);
   }
   return text;
@@ -247,7 +248,7 @@ std::string box13_against_hand(const std::vector<std::vector<double>>& in, const
   }
   std::vector<double> ns = alternating_medians(runs, 31);
   for (double& x : ns) x /= passes * n;
-  return hand_table(ns, builds.size(), agree);
+  return hand_table(ns, builds, agree);
 }
 
 struct Latency {

@@ -221,14 +221,20 @@ void optimise(llvm::Module& m, llvm::TargetMachine& tm, const CompileOptions& o,
   mpm.run(m, mam);
 }
 
+// Whether the batch entry writes exp out (batch_exp.h): only where its loop
+// is vectorised with vector math. The cache key holds this, not the raw flag.
+bool writes_out_exp(const CompileOptions& o) {
+  return o.opt == OptLevel::O2 && o.vector_math && o.inline_exp;
+}
+
 // Builds and optimises one module of a program.
 std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext& ctx,
                                     const std::string& prefix, Entry entry,
                                     const CompileOptions& o) {
   Engine& e = Engine::get();
   llvm::TargetMachine& tm = e.machine(o.opt);
-  bool inline_exp = entry == Entry::Batch && o.opt == OptLevel::O2 && o.vector_math && o.inline_exp;
-  LoweredModule lowered = build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0, inline_exp);
+  LoweredModule lowered =
+      build_module(p, ctx, prefix, entry, o.opt == OptLevel::O0, entry == Entry::Batch && writes_out_exp(o));
   std::unique_ptr<llvm::Module> m = std::move(lowered.module);
   m->setDataLayout(tm.createDataLayout());
   m->setTargetTriple(tm.getTargetTriple().str());
@@ -243,7 +249,7 @@ std::unique_ptr<llvm::Module> lower(const checked::Program& p, llvm::LLVMContext
 
 std::string cache_key(const checked::Program& p, const CompileOptions& o) {
   return std::string(o.opt == OptLevel::O0 ? "O0" : "O2") + (o.vector_math ? " mvec" : "") +
-         (o.inline_exp ? " iexp" : "") +
+         (writes_out_exp(o) ? " iexp" : "") +
          (o.whole_pipeline ? " whole\n" : "\n") + checked::dump(p);
 }
 

@@ -68,16 +68,15 @@ TEST_CASE("the batch exp is within 1 ulp of glibc's exp over its whole range") {
   CHECK(batch_exp_reference(-745.1332191019411) == 4.9e-324);  // the least subnormal
 }
 
-CompiledReward compile_text(const std::string& text, CompileOptions options = {}) {
-  FrontendResult r = check(text);
-  REQUIRE(r.ok());
-  return compile_reward(*r.checked, options);
-}
+// The batch entry's module in emit_llvm_ir's text (the step entry's comes first).
+std::string batch_ir(const std::string& ir) { return ir.substr(ir.find("define void @reward_batch")); }
 
 const char* kExpOfSpeed = "reward r for driving(speed: float) {\n    component c = exp(speed)\n}\n";
 
 TEST_CASE("the JIT's batched exp computes the method bit for bit, in every lane and the remainder") {
-  CompiledReward jit = compile_text(kExpOfSpeed);
+  FrontendResult r = check(kExpOfSpeed);
+  REQUIRE(r.ok());
+  CompiledReward jit = compile_reward(*r.checked);
   std::vector<double> xs = exp_inputs(20'000);
   const long n = static_cast<long>(xs.size());  // not a multiple of the vector width
   REQUIRE(n % 8 != 0);
@@ -92,16 +91,32 @@ TEST_CASE("the JIT's batched exp computes the method bit for bit, in every lane 
 TEST_CASE("the batch entry's exp is inline; without inline_exp it is libmvec's") {
   FrontendResult r = check(kExpOfSpeed);
   REQUIRE(r.ok());
-  std::string ir = emit_llvm_ir(*r.checked);
-  std::string batch = ir.substr(ir.find("define void @reward_batch"));
+  std::string ir = emit_llvm_ir(*r.checked), batch = batch_ir(ir);
   CHECK(batch.find("@exp(") == std::string::npos);
   CHECK(batch.find("_exp(") == std::string::npos);
   CHECK(batch.find("@llvm.fma.v") != std::string::npos);  // the method, vectorised
-  CHECK(ir.substr(0, ir.find("define void @reward_batch")).find("@exp(") != std::string::npos);
+  CHECK(ir.substr(0, ir.size() - batch.size()).find("@exp(") != std::string::npos);
   CompileOptions libmvec;
   libmvec.inline_exp = false;
-  std::string mvec = emit_llvm_ir(*r.checked, libmvec);
-  CHECK(mvec.substr(mvec.find("define void @reward_batch")).find("_exp(") != std::string::npos);
+  CHECK(batch_ir(emit_llvm_ir(*r.checked, libmvec)).find("_exp(") != std::string::npos);
+}
+
+// Evaluates `n` random environments as one batch, then every `every`-th
+// of them alone (N = 1, the scalar loop), and requires the same bits.
+void require_place_independent(const CompiledReward& jit, const Schema& schema, int n, int every,
+                               std::mt19937_64& rng, const std::string& what) {
+  std::vector<std::vector<double>> envs;
+  for (int i = 0; i < n; ++i) envs.push_back(random_slots(schema, rng));
+  const std::size_t outs = jit.output_count();
+  std::vector<double> in = soa(envs, schema.slot_count, n), out(outs * n);
+  jit.evaluate_batch(in.data(), out.data(), n, n);
+  for (int i = 0; i < n; i += every) {
+    std::vector<double> one(outs);
+    jit.evaluate_batch(envs[i].data(), one.data(), 1, 1);
+    for (std::size_t k = 0; k < outs; ++k) {
+      REQUIRE_MESSAGE(same_value(one[k], out[k * n + i]), what << ": env " << i << " output " << k);
+    }
+  }
 }
 
 // Box 13 uses exp, sqrt and arithmetic only: with the batch exp, each
@@ -111,25 +126,9 @@ TEST_CASE("a batched environment's result does not depend on N or on its place")
   FrontendResult r = check(read_file(std::string(REVOLVEC_SOURCE_DIR) +
                                      "/examples/paper/box13_revolve_driving.rv"));
   REQUIRE(r.ok());
-  CompiledReward jit = compile_reward(*r.checked);
-  const Schema& schema = *envs::builtin_schemas().find("driving");
-  const long n = 1024;
-  const std::size_t outs = jit.output_count(), slots = schema.slot_count;
   std::mt19937_64 rng(5);
-  std::vector<double> in(slots * n), out(outs * n);
-  for (long i = 0; i < n; ++i) {
-    std::vector<double> env = random_slots(schema, rng);
-    for (std::size_t s = 0; s < slots; ++s) in[s * n + i] = env[s];
-  }
-  jit.evaluate_batch(in.data(), out.data(), n, n);
-  for (long i = 0; i < n; i += 7) {
-    std::vector<double> one_in(slots), one_out(outs);
-    for (std::size_t s = 0; s < slots; ++s) one_in[s] = in[s * n + i];
-    jit.evaluate_batch(one_in.data(), one_out.data(), 1, 1);
-    for (std::size_t k = 0; k < outs; ++k) {
-      REQUIRE_MESSAGE(same_value(one_out[k], out[k * n + i]), "env " << i << " output " << k);
-    }
-  }
+  require_place_independent(compile_reward(*r.checked), *envs::builtin_schemas().find("driving"), 1024, 7,
+                            rng, "box 13");
 }
 
 // On random programs (the differential tests' generator, narrowed to math
@@ -145,37 +144,19 @@ TEST_CASE("on random programs without libmvec calls, batched outputs do not depe
   generator.binary_math = {"hypot", "min", "max"};
   std::mt19937_64 rng(23);
   int checked_programs = 0, with_exp = 0, skipped = 0;
-  const long n = 37;
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (uint64_t seed = 3000; seed < 3060; ++seed) {
       FrontendResult r = check_generated(schema, seed, generator);
       REQUIRE(r.ok());
-      std::string ir = emit_llvm_ir(*r.checked);
-      std::string batch = ir.substr(ir.find("_batch("));
+      std::string batch = batch_ir(emit_llvm_ir(*r.checked));
       if (batch.find("@_ZGV") != std::string::npos) {
         ++skipped;
         continue;
       }
       ++checked_programs;
       with_exp += batch.find("@llvm.fma.") != std::string::npos;
-      CompiledReward jit = compile_reward(*r.checked);
-      const std::size_t outs = jit.output_count(), slots = schema.slot_count;
-      std::vector<double> in(slots * n), out(outs * n);
-      for (long i = 0; i < n; ++i) {
-        std::vector<double> env = random_slots(schema, rng);
-        for (std::size_t s = 0; s < slots; ++s) in[s * n + i] = env[s];
-      }
-      jit.evaluate_batch(in.data(), out.data(), n, n);
-      for (long i = 0; i < n; ++i) {
-        std::vector<double> one_in(slots), one_out(outs);
-        for (std::size_t s = 0; s < slots; ++s) one_in[s] = in[s * n + i];
-        jit.evaluate_batch(one_in.data(), one_out.data(), 1, 1);
-        for (std::size_t k = 0; k < outs; ++k) {
-          REQUIRE_MESSAGE(same_value(one_out[k], out[k * n + i]),
-                          schema.name << " seed " << seed << " env " << i << " output " << k << "\n"
-                                      << r.source->text());
-        }
-      }
+      std::string what = schema.name + " seed " + std::to_string(seed) + "\n" + r.source->text();
+      require_place_independent(compile_reward(*r.checked), schema, 37, 1, rng, what);
     }
   }
   MESSAGE(checked_programs << " programs checked (" << with_exp << " with the written-out exp), " << skipped

@@ -65,15 +65,6 @@ TEST_CASE("JIT (O0 and O2) and interpreter agree bit for bit on random programs"
   }
 }
 
-// Fills a struct-of-arrays batch from per-environment slot arrays.
-std::vector<double> soa(const std::vector<std::vector<double>>& envs, uint32_t slots, int stride) {
-  std::vector<double> in(static_cast<std::size_t>(slots) * stride, 0.0);
-  for (std::size_t i = 0; i < envs.size(); ++i) {
-    for (uint32_t s = 0; s < slots; ++s) in[s * stride + i] = envs[i][s];
-  }
-  return in;
-}
-
 TEST_CASE("the batched path with scalar libm agrees with the step path bit for bit") {
   std::mt19937_64 rng(7);
   const int n = 37, stride = 40;

@@ -61,6 +61,14 @@ std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng) {
   return slots;
 }
 
+std::vector<double> soa(const std::vector<std::vector<double>>& envs, uint32_t slots, int stride) {
+  std::vector<double> in(static_cast<std::size_t>(slots) * stride, 0.0);
+  for (std::size_t i = 0; i < envs.size(); ++i) {
+    for (uint32_t s = 0; s < slots; ++s) in[s * stride + i] = envs[i][s];
+  }
+  return in;
+}
+
 bool same_value(double a, double b) {
   if (std::isnan(a) && std::isnan(b)) return true;
   uint64_t x, y;

@@ -22,6 +22,10 @@ FrontendResult check_generated(const Schema& schema, uint64_t seed, const Genera
 // One random slot array for `schema`, with special values mixed in.
 std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng);
 
+// A struct-of-arrays batch from per-environment slot arrays: slot s of
+// environment i at [s * stride + i].
+std::vector<double> soa(const std::vector<std::vector<double>>& envs, uint32_t slots, int stride);
+
 // Equal bits, or both NaN.
 bool same_value(double a, double b);
 
