@@ -6,7 +6,8 @@
 // different last bits. Written out here as plain IEEE operations instead, it
 // becomes part of the loop like any arithmetic: no call, the same bits in
 // every lane and in the remainder (so an environment's result does not depend
-// on N or on its position), and on every host that has FMA.
+// on N or on its position); each step is one correctly rounded IEEE
+// operation, so other hosts should compute the same bits too.
 //
 // The method: k = roundeven(x / ln 2); r = x - k ln 2 in two FMA steps
 // (Cody-Waite, ln 2 split so that k * hi is exact); exp(r) by its Taylor
