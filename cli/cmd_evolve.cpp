@@ -139,6 +139,8 @@ int dry_run(const EvolveArgs& args) {
 
 }  // namespace
 
+void print_run_keys() { std::cout << run_config_table().help(RunConfig{}); }
+
 int run_evolve(const EvolveArgs& args) {
   if (!args.resume && !args.config) {
     std::cerr << "revolvec evolve: give a configuration file, or --resume RUN\n";

@@ -45,6 +45,8 @@ void print_progress(const rl::TrainProgress& p, bool terminal) {
 
 }  // namespace
 
+void print_train_keys() { std::cout << rl::train_config_table().help(rl::TrainConfig{}); }
+
 int run_train(const TrainArgs& args) {
   rl::TrainConfig config;
   try {

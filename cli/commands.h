@@ -65,6 +65,7 @@ struct TrainArgs {
   std::vector<std::string> set;  // key=value overrides (rl/train_config.h)
 };
 int run_train(const TrainArgs& args);
+void print_train_keys();  // --help-config
 
 int run_explain(const std::optional<std::string>& code);
 int run_envs_list();

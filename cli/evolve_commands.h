@@ -20,6 +20,7 @@ struct EvolveArgs {
   bool dry_run = false;                // --dry-run: print what the first generation would submit
 };
 int run_evolve(const EvolveArgs& args);
+void print_run_keys();  // evolve --help-config
 
 struct RunsArgs {
   std::string action;                  // list | show | best | lineage | close-round

@@ -118,6 +118,9 @@ Subcommand add_train(CLI::App& app) {
   // One value per --set, so `--set a=b reward.rv` leaves the file to the positional.
   cmd->add_option("--set", args->set, "Override a setting: key=value (e.g. sac.batch_size=64; repeatable)")
       ->allow_extra_args(false);
+  cmd->add_flag_callback(
+      "--help-config", [] { rv::cli::print_train_keys(); throw CLI::Success(); },
+      "List every setting with its default and meaning");
   return {cmd, [args] { return rv::cli::run_train(*args); }};
 }
 
@@ -180,6 +183,9 @@ Subcommand add_evolve(CLI::App& app) {
   cmd->add_option("--run-dir", args->run_dir, "Create the run here instead of run.directory/run.name");
   cmd->add_flag("--plain", args->plain, "Print progress lines instead of redrawing on a terminal");
   cmd->add_option("--interval", args->interval, "Seconds between progress lines")->check(CLI::PositiveNumber);
+  cmd->add_flag_callback(
+      "--help-config", [] { rv::cli::print_run_keys(); throw CLI::Success(); },
+      "List every configuration key with its default and meaning");
   cmd->add_flag("--dry-run", args->dry_run,
                 "Print what the first generation would submit (the sbatch script for executor.kind = slurm); "
                 "create nothing");

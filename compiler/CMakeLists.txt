@@ -3,6 +3,7 @@
 # Only compiler/parse/ sees ANTLR; only schema.cpp sees toml++.
 add_library(rv_compiler STATIC
   support/text.cpp
+  support/config_table.cpp
   source/source_file.cpp
   diagnostics/diagnostic.cpp
   diagnostics/codes.cpp
@@ -24,7 +25,7 @@ add_library(rv_compiler STATIC
   frontend.cpp)
 target_include_directories(rv_compiler PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_compiler
-  PUBLIC fmt::fmt
-  PRIVATE rv_grammar tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE rv_grammar tomlplusplus::tomlplusplus)
 revolvec_warnings(rv_compiler)
 set_target_properties(rv_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)

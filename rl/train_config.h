@@ -1,5 +1,6 @@
 // Everything a training run is configured by, with the paper's settings as
-// defaults, and the one table that maps configuration keys to fields: TOML
+// defaults, and the one table that maps configuration keys to fields (the
+// project's configuration mechanism, compiler/support/config_table.h): TOML
 // files (`revolvec train --config FILE`) and `--set key=value` overrides both
 // go through it, so an unknown or mistyped key is an error that names the
 // nearest valid key, never silently ignored.
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/support/config_table.h"
 #include "rl/dqn.h"
 #include "rl/sac.h"
 #include "runtime/nonfinite.h"
@@ -30,9 +32,9 @@ struct TrainConfig {
   DqnConfig dqn;                    // for Discrete action spaces
 };
 
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using ConfigError = config::ConfigError;
+
+const config::Table<TrainConfig>& train_config_table();
 
 // Applies one `key=value` (e.g. "sac.batch_size=64", "nonfinite.policy=zero").
 void set_config_value(TrainConfig& config, const std::string& assignment);

@@ -116,8 +116,9 @@ ChatAttempt ChatClient::attempt_once(const std::string& body, double& retry_afte
 ChatReply ChatClient::complete(const std::vector<ChatMessage>& messages) {
   json msgs = json::array();
   for (const ChatMessage& m : messages) msgs.push_back({{"role", m.role}, {"content", m.content}});
-  std::string body = json{{"model", o_.model}, {"messages", msgs}, {"temperature", o_.temperature},
-                          {"max_tokens", o_.max_tokens}}.dump();
+  json request{{"model", o_.model}, {"messages", msgs}, {"max_tokens", o_.max_tokens.value_or(2048)}};
+  if (o_.temperature) request["temperature"] = *o_.temperature;
+  std::string body = request.dump();
   ChatReply reply;
   Rng jitter(static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
   for (int retry = 0; retry <= o_.retries; ++retry) {

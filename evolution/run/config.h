@@ -1,28 +1,28 @@
 // The configuration of an evolution run, read from a TOML file.
 //
 // One struct per TOML table, one field per key, each with its default (the
-// paper's settings where the paper has one). `load_config` rejects unknown
+// paper's settings where the paper has one). The keys are declared once, in
+// run_config_table() (config.cpp), with the project's one configuration
+// mechanism (compiler/support/config_table.h): `load_config` rejects unknown
 // keys, wrong types and out-of-range values with the file position and the
-// list of valid keys, because a typo in a run config otherwise costs a day
-// of training before anyone notices. `--set key=value` overrides are applied
-// to the TOML document before it is read, so they get the same checks. The
-// resolved configuration is written into the run directory, and
-// `--resume` reads it back from there.
+// nearest valid keys, `--set key=value` overrides get the same checks, and
+// the resolved configuration written into the run directory (which
+// `--resume` reads back) comes from the same table.
 #pragma once
 
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "compiler/support/config_table.h"
+
 namespace rv::evo {
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ConfigError = config::ConfigError;
 
 enum class Strategy { Revolve, Eureka, MutationOnly, CrossoverOnly };
 enum class OperatorKind { Offline, Llm };
@@ -58,20 +58,42 @@ struct OfflineSection {
   double constant_sigma = 0.5;          // log-normal spread of constant perturbations
 };
 
+// The LLM endpoint and what each request carries (docs/evolution.md, "Using
+// a real endpoint"). Request parameters are sent only when set; an unset one
+// takes the default of the model's family (evolution/llm/request_shape.h)
+// or is left out.
 struct LlmSection {
   std::string base_url = "https://api.openai.com/v1";  // OpenAI-compatible endpoint
-  std::string model = "gpt-4";
-  double temperature = 1.0;
-  int max_tokens = 2048;                // per reply
+  std::string model;                    // required with operator.kind = "llm"
   std::string api_key_env = "OPENAI_API_KEY";  // environment variable holding the key ("" none)
+  std::optional<double> temperature;    // unset: the family's default (none for reasoning models)
+  std::optional<double> top_p;
+  std::optional<int64_t> seed;
+  std::optional<int64_t> max_tokens;    // room for one reply; unset: the family's default
+  std::optional<std::string> token_limit_field;  // max_tokens | max_completion_tokens (unset: by family)
+  std::optional<std::string> reasoning_effort;   // minimal | low | medium | high (unset: not sent)
+  nlohmann::json extra = nlohmann::json::object();  // more request fields, passed through as they are
+  int64_t max_tokens_cap = 32768;       // a reply cut off by the token limit gets twice the room next time, up to this
+  int concurrency = 1;                  // proposals of a generation requested at once
   double timeout_seconds = 120;         // whole request
   double connect_timeout_seconds = 10;
   int retries = 4;                      // extra attempts on 429, 5xx and network errors
   double backoff_seconds = 1.0;         // first retry delay; doubles, with jitter
   double backoff_max_seconds = 30;
-  int max_calls = 1000;                 // per run, repairs included
+  int fail_fast_after = 3;              // the same error on this many requests in a row stops the run
+  int max_calls = 1000;                 // HTTP attempts per run: retries, repairs and pings included
   int64_t max_total_tokens = 5000000;   // prompt + completion tokens per run
-  int repair_rounds = 2;                // R: repair requests after a program that fails to check
+  double price_per_million_input = 0;   // money per million prompt tokens (for the cost shown and capped)
+  double price_per_million_output = 0;  // money per million completion tokens
+  double max_cost = std::numeric_limits<double>::infinity();  // cap on the run's LLM cost
+  int repair_rounds = 2;                // R: requests after a reply whose program is rejected
+};
+
+// What the prompts show the LLM beyond the task and the parents.
+struct PromptsSection {
+  bool show_fitness_definition = false; // auto feedback: state the fitness formula (the paper's prompts do not)
+  double still_threshold = 0.05;        // a component "hardly moves" when its spread is below this share of its size
+  int max_checkpoints = 8;              // component statistics: checkpoints shown per component
 };
 
 struct TrainingSection {
@@ -105,6 +127,8 @@ struct ExecutorSection {
 struct FeedbackSection {
   FeedbackMode mode = FeedbackMode::Auto;
   double noise = 0.1;                   // simulated: Bradley-Terry scale on the automatic fitness
+  double tie_weight = 0.5;              // simulated: Davidson's tie parameter (0: no ties)
+  double aspect_noise = 0.1;            // simulated: logistic scale of an aspect tick around a score of 0.5
   int comparisons = 4;                  // per new individual (simulated: drawn; human: the pair
                                         // schedule's Q, at least this many judgements each)
   RatingMethod rating = RatingMethod::Elo;  // simulated, human: "elo" or "bradley-terry"
@@ -117,6 +141,7 @@ struct RunConfig {
   OfflineSection offline;
   OperatorKind op = OperatorKind::Offline;  // [operator] kind
   LlmSection llm;
+  PromptsSection prompts;
   TrainingSection training;
   ExecutorSection executor;
   FeedbackSection feedback;
@@ -130,5 +155,9 @@ RunConfig parse_config(const std::string& text, const std::string& name,
 
 // The configuration as TOML text that parse_config reads back unchanged.
 std::string config_to_toml(const RunConfig& config);
+
+// The one table of every key (docs/evolution.md lists them all; a test
+// holds the docs to it).
+const config::Table<RunConfig>& run_config_table();
 
 }  // namespace rv::evo

@@ -3,8 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "evolution/run/config.h"
+#include "tests/support/doc_section.h"
 
 using namespace rv::evo;
 
@@ -34,7 +36,8 @@ TEST_CASE("config: unknown keys, wrong types and ranges are errors with position
     CHECK(m.find("bad.toml:2:15: `run.generations` must be an integer, got a string") != std::string::npos);
     CHECK(m.find("bad.toml:3:") != std::string::npos);
     CHECK(m.find("unknown key `run.islnds`") != std::string::npos);
-    CHECK(m.find("known keys: name, directory, env") != std::string::npos);
+    CHECK(m.find("did you mean `run.islands`?") != std::string::npos);
+    CHECK(m.find("known keys in [run]: name, directory, env") != std::string::npos);
     CHECK(m.find("`run.mutation_probability` must be in [0, 1], got 1.5") != std::string::npos);
     CHECK(m.find("`training.slots` must be in [1, 4096], got 0") != std::string::npos);
     CHECK(m.find("unknown table `bogus`") != std::string::npos);
@@ -54,8 +57,15 @@ TEST_CASE("config: --set overrides with TOML values or bare strings, checked lik
   CHECK(c.run.fitness_threshold == 0.9);
   CHECK_THROWS_WITH_AS(parse_config("", "c.toml", {"run.generation=3"}), doctest::Contains("unknown key `run.generation`"),
                        ConfigError);
-  CHECK_THROWS_WITH_AS(parse_config("", "c.toml", {"generations=3"}), doctest::Contains("expected section.key=value"),
+  CHECK_THROWS_WITH_AS(parse_config("", "c.toml", {"generations=3"}), doctest::Contains("unknown key `generations` (did you mean `run.generations`?"),
+                       ConfigError);
+  CHECK_THROWS_WITH_AS(parse_config("", "c.toml", {"run.generations"}), doctest::Contains("expected key=value"),
                        ConfigError);
   CHECK_THROWS_WITH_AS(parse_config("", "c.toml", {"run.islands=many"}), doctest::Contains("must be an integer"),
                        ConfigError);
+}
+
+TEST_CASE("config: docs/evolution.md lists every key with its default") {
+  rv::test::check_doc_section(std::filesystem::path(REVOLVEC_SOURCE_DIR) / "docs" / "evolution.md", "run-config-keys",
+                              run_config_table().markdown(RunConfig{}));
 }

@@ -246,5 +246,5 @@ TEST_CASE("config: the [executor] table") {
   CHECK_THROWS_WITH_AS(parse_config("[executor]\nsbatch_options = [\"qos=long\"]\n", "o.toml"),
                        doctest::Contains("is not an sbatch option"), ConfigError);
   CHECK_THROWS_WITH_AS(parse_config("[executor]\nqueue = \"gpu\"\n", "q.toml"),
-                       doctest::Contains("unknown key `executor.queue` (known keys: kind, partition"), ConfigError);
+                       doctest::Contains("unknown key `executor.queue` (known keys in [executor]: kind, partition"), ConfigError);
 }

@@ -17,7 +17,9 @@
 
 #include "compiler/frontend.h"
 #include "envs/schemas.h"
+#include "rl/train_config.h"
 #include "rl/trainer.h"
+#include "tests/support/doc_section.h"
 #include "tests/rl/rl_test_support.h"
 
 namespace rv::rl {
@@ -104,7 +106,7 @@ TEST_CASE("a non-finite loss stops the run and keeps its state") {
 TEST_CASE("bad settings and mismatched environments are errors, not crashes") {
   TrainConfig c;
   CHECK_THROWS_WITH(set_config_value(c, "sac.batchsize=3"), doctest::Contains("did you mean `sac.batch_size`"));
-  CHECK_THROWS_WITH(set_config_value(c, "steps=many"), doctest::Contains("not a valid number"));
+  CHECK_THROWS_WITH(set_config_value(c, "steps=many"), doctest::Contains("must be an integer, got a string"));
   CHECK_THROWS_WITH(set_config_value(c, "sac.hidden=[0]"), doctest::Contains("positive"));
   set_config_value(c, "sac.hidden=[32, 16]");
   CHECK(c.sac.hidden == std::vector<int>{32, 16});
@@ -118,6 +120,11 @@ TEST_CASE("bad settings and mismatched environments are errors, not crashes") {
 
 // Runs `revolvec train` as a child, kills it with SIGKILL once it has written
 // a checkpoint, reruns it, and compares with an uninterrupted run.
+TEST_CASE("docs/training.md lists every setting with its default") {
+  rv::test::check_doc_section(std::filesystem::path(REVOLVEC_SOURCE_DIR) / "docs" / "training.md", "train-config-keys",
+                              rv::rl::train_config_table().markdown(rv::rl::TrainConfig{}));
+}
+
 TEST_CASE("a killed training resumes and ends as if never interrupted") {
   const char* bin = std::getenv("REVOLVEC_BIN");
   REQUIRE_MESSAGE(bin, "set REVOLVEC_BIN to the revolvec binary");

@@ -9,34 +9,16 @@
 
 #include "compiler/builtins/builtins.h"
 #include "compiler/diagnostics/codes.h"
+#include "tests/support/doc_section.h"
 #include "tests/unit/test_support.h"
 
 namespace rv::test {
 namespace {
 
-// The text between `<!-- NAME:begin -->\n` and `<!-- NAME:end -->`.
-void check_section(const std::filesystem::path& doc, const std::string& name,
-                   const std::string& expected) {
-  std::string text = read_file(doc);
-  std::string begin = "<!-- " + name + ":begin -->\n", end = "<!-- " + name + ":end -->";
-  std::size_t b = text.find(begin), e = text.find(end);
-  REQUIRE_MESSAGE(b != std::string::npos, doc.string() << " lacks " << begin);
-  REQUIRE(e != std::string::npos);
-  b += begin.size();
-  std::string actual = text.substr(b, e - b);
-  if (std::getenv("REVOLVEC_UPDATE_GOLDEN") && actual != expected) {
-    text.replace(b, e - b, expected);
-    std::ofstream(doc, std::ios::binary) << text;
-    return;
-  }
-  CHECK_MESSAGE(actual == expected, "section " << name << " of " << doc.string()
-                                               << " is stale; expected:\n" << expected);
-}
-
 TEST_CASE("docs/language.md embeds the current built-in and diagnostic tables") {
   std::filesystem::path doc = source_dir() / "docs" / "language.md";
-  check_section(doc, "builtins", builtins_markdown());
-  check_section(doc, "codes", codes_markdown());
+  check_doc_section(doc, "builtins", builtins_markdown());
+  check_doc_section(doc, "codes", codes_markdown());
 }
 
 TEST_CASE("the examples in docs/language.md check") {
