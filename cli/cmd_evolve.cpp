@@ -3,8 +3,9 @@
 // directory, builds the operator, executor and feedback the configuration
 // names, and runs the evolution loop with a live view. Exit codes: 0 the run
 // finished (or reached its fitness threshold), 2 a configuration, usage or
-// I/O error, 3 the LLM budget ran out (resume with a larger cap), 130
-// interrupted (resume continues).
+// I/O error, 3 an LLM cap was reached (resume with a larger cap), 4 the LLM
+// endpoint fails for good (a wrong key, model or URL; resume after the
+// fix), 130 interrupted (resume continues).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -48,7 +49,12 @@ void validate(const RunConfig& c) {
   if (!envs::find_env(c.run.env)) {
     throw ConfigError(fmt::format("run.env `{}` is not an environment ({})", c.run.env, envs::env_names()));
   }
-  if (c.op == OperatorKind::Llm) api_key_from_env(c.llm);
+  if (c.op != OperatorKind::Llm) return;
+  if (c.llm.model.empty()) {
+    throw ConfigError("llm.model is not set: name the model your endpoint serves (e.g. llm.model = \"gpt-4o\", "
+                      "or the name vLLM, llama.cpp or Ollama lists)");
+  }
+  api_key_from_env(c.llm);
 }
 
 // Absolute: trainings may run elsewhere (a Slurm task starts in RUN/slurm).
@@ -93,7 +99,8 @@ void print_summary(RunDb& db, const RunDir& dir, LoopEnd end) {
   const char* how = end == LoopEnd::Finished           ? "finished"
                     : end == LoopEnd::ThresholdReached ? "reached the fitness threshold"
                     : end == LoopEnd::Stopped          ? "interrupted (resume with --resume)"
-                                                       : "stopped: the LLM call or token budget ran out";
+                    : end == LoopEnd::EndpointFailed   ? "stopped: the LLM endpoint fails (see above)"
+                                                       : "stopped: an LLM cap was reached (see above)";
   std::optional<Individual> best;
   for (Individual& i : db.all()) {
     if (i.status == Status::Rated && i.fitness && (!best || *i.fitness > *best->fitness)) best = std::move(i);
@@ -173,14 +180,28 @@ int run_evolve(const EvolveArgs& args) {
     fmt::print("evolve: run {} ({} on {}, {} operator, {} feedback, {} generations of {})\n", dir->root(),
                strategy_name(c.run.strategy), c.run.env, operator_name(c.op), feedback_name(c.feedback.mode),
                c.run.generations, c.run.individuals);
+    if (c.run.strategy == Strategy::Eureka && c.op == OperatorKind::Offline) {
+      fmt::print("evolve: eureka with the offline operator mutates the best program (greedy); Eureka's whole-program "
+                 "sampling with reflection needs the LLM operator\n");
+    }
     std::fflush(stdout);
     prepare_executor(*exec, dir->root());
     EvolutionLoop loop(c, *dir, *db, *op, *exec, *feedback, hooks);
     LoopEnd end = loop.run();
     view.update(loop.progress(), true);
     view.finish();
+    if (!loop.stop_message().empty()) {
+      std::cerr << "revolvec evolve: " << loop.stop_message() << "\n"
+                << fmt::format("revolvec evolve: the run is kept; after the fix, `revolvec evolve --resume {}`{}\n",
+                               dir->root(), end == LoopEnd::BudgetExhausted ? " --set llm.KEY=VALUE with a larger cap" : "");
+    }
     print_summary(*db, *dir, end);
-    return end == LoopEnd::Stopped ? 130 : end == LoopEnd::BudgetExhausted ? 3 : 0;
+    switch (end) {
+      case LoopEnd::Stopped: return 130;
+      case LoopEnd::BudgetExhausted: return 3;
+      case LoopEnd::EndpointFailed: return 4;
+      default: return 0;
+    }
   } catch (const std::exception& e) {
     std::cerr << "revolvec evolve: " << e.what() << "\n";
     return 2;

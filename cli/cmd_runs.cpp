@@ -36,12 +36,13 @@ std::optional<Individual> best_of(RunDb& db) {
 }
 
 struct CompileRates {
-  int proposals = 0, first_try = 0, after_repair = 0;
+  int proposals = 0, first_try = 0, after_repair = 0, duplicates = 0;
 };
 
 CompileRates compile_rates(const std::vector<Individual>& all) {
   CompileRates r;
   for (const Individual& i : all) {
+    r.duplicates += i.duplicates;
     if (!i.compiled_first_try) continue;
     ++r.proposals;
     r.first_try += *i.compiled_first_try;
@@ -50,23 +51,86 @@ CompileRates compile_rates(const std::vector<Individual>& all) {
   return r;
 }
 
+std::string tokens_text(const LlmUsage& u) {
+  int64_t all = u.prompt_tokens + u.completion_tokens;
+  if (u.estimated_tokens == 0) return fmt::format("{}", all);
+  return fmt::format("{} ({} estimated)", all, u.estimated_tokens);
+}
+
+json usage_json(const LlmUsage& u) {
+  return {{"calls", u.calls}, {"failed_calls", u.failed}, {"prompt_tokens", u.prompt_tokens},
+          {"completion_tokens", u.completion_tokens}, {"estimated_tokens", u.estimated_tokens}, {"cost", u.cost}};
+}
+
+// LLM use per generation and for the run: calls, failed calls, tokens (with
+// the share estimated from the text), cost; then the compile rates.
+void print_llm(RunDb& db, const CompileRates& rates) {
+  std::vector<LlmUsage> usage = db.llm_usage();
+  if (usage.empty()) return;
+  fmt::print("\nLLM calls (every HTTP attempt; cost from llm.price_per_million_*):\n");
+  fmt::print("{:>10} {:>6} {:>7} {:>22} {:>12}\n", "generation", "calls", "failed", "tokens", "cost");
+  for (const LlmUsage& u : usage) {
+    fmt::print("{:>10} {:>6} {:>7} {:>22} {:>12.6f}\n", u.generation, u.calls, u.failed, tokens_text(u), u.cost);
+  }
+  LlmUsage t = total_usage(usage);
+  fmt::print("{:>10} {:>6} {:>7} {:>22} {:>12.6f}\n", "run", t.calls, t.failed, tokens_text(t), t.cost);
+  if (t.estimated_tokens > 0) {
+    fmt::print("(estimated: the server sent no usage for some replies; four characters were counted as a token)\n");
+  }
+  if (rates.proposals > 0) {
+    fmt::print("programs that checked: {} of {} on the first reply ({:.0f}%), {} after repair ({:.0f}%)\n",
+               rates.first_try, rates.proposals, 100.0 * rates.first_try / rates.proposals, rates.after_repair,
+               100.0 * rates.after_repair / rates.proposals);
+  }
+  if (rates.duplicates > 0) {
+    fmt::print("{} {} repeated a program of the run and {} asked for again (never trained)\n", rates.duplicates,
+               rates.duplicates == 1 ? "reply" : "replies", rates.duplicates == 1 ? "was" : "were");
+  }
+}
+
+// `runs calls RUN`: every HTTP attempt, in order.
+int calls(RunDb& db) {
+  Statement s = db.db().prepare(
+      "SELECT id, generation, slot, attempt, purpose, retry, http_status, finish_reason, prompt_tokens, "
+      "completion_tokens, estimated, cost, latency_ms, error FROM llm_calls ORDER BY id");
+  fmt::print("{:>5} {:>3} {:>4} {:>3} {:<12} {:>5} {:>6} {:<8} {:>8} {:>8} {:>10} {:>9}  error\n", "call", "gen",
+             "slot", "try", "purpose", "retry", "status", "finish", "prompt", "reply", "cost", "ms");
+  while (s.step()) {
+    std::string mark = s.integer(10) ? "~" : "";
+    fmt::print("{:>5} {:>3} {:>4} {:>3} {:<12} {:>5} {:>6} {:<8} {:>8} {:>8} {:>10.6f} {:>9.0f}  {}\n", s.integer(0),
+               s.integer(1), s.integer(2), s.integer(3), s.text(4), s.integer(5), s.integer(6), s.text(7),
+               mark + std::to_string(s.integer(8)), mark + std::to_string(s.integer(9)), s.real(11), s.real(12),
+               s.text(13).substr(0, 120));
+  }
+  fmt::print("(~: estimated from the text; the server sent no usage)\n");
+  return 0;
+}
+
 json individual_json(const Individual& i) {
   return {{"id", i.id}, {"generation", i.generation}, {"slot", i.slot}, {"attempt", i.attempt},
           {"island", i.island}, {"operator", i.op}, {"parents", i.parents}, {"status", status_name(i.status)},
           {"raw_fitness", i.raw_fitness ? json(*i.raw_fitness) : json()},
           {"fitness", i.fitness ? json(*i.fitness) : json()},
           {"selected", i.selected ? json(*i.selected) : json()}, {"note", i.operator_note}, {"error", i.error},
-          {"llm_calls", i.llm_calls}, {"llm_tokens", i.llm_tokens}, {"train_dir", i.train_dir}};
+          {"llm_calls", i.llm_calls}, {"llm_tokens", i.llm_tokens}, {"llm_cost", i.llm_cost},
+          {"duplicates", i.duplicates}, {"train_dir", i.train_dir}};
 }
 
 int show(RunDb& db, const std::string& run, bool as_json) {
   std::vector<Individual> all = db.all();
   CompileRates rates = compile_rates(all);
   if (as_json) {
+    std::vector<LlmUsage> usage = db.llm_usage();
     json j{{"run", run}, {"individuals", json::array()}, {"llm_calls", db.llm_call_count()},
-           {"llm_tokens", db.llm_token_count()},
+           {"llm_tokens", db.llm_token_count()}, {"llm", usage_json(total_usage(usage))},
+           {"llm_per_generation", json::array()},
            {"compile_rates", {{"proposals", rates.proposals}, {"first_try", rates.first_try},
-                              {"after_repair", rates.after_repair}}}};
+                              {"after_repair", rates.after_repair}, {"duplicates", rates.duplicates}}}};
+    for (const LlmUsage& u : usage) {
+      json row = usage_json(u);
+      row["generation"] = u.generation;
+      j["llm_per_generation"].push_back(row);
+    }
     for (const Individual& i : all) j["individuals"].push_back(individual_json(i));
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -89,11 +153,7 @@ int show(RunDb& db, const std::string& run, bool as_json) {
                i.selected ? (*i.selected ? "yes" : "no") : "-", fmt::join(i.parents, ","));
     if (i.status == Status::Failed) fmt::print("       error: {}\n", i.error.substr(0, i.error.find('\n')));
   }
-  if (rates.proposals > 0) {
-    fmt::print("\nLLM: {} calls, {} tokens; programs that checked: {} of {} on the first reply ({:.0f}%), {} after "
-               "repair ({:.0f}%)\n", db.llm_call_count(), db.llm_token_count(), rates.first_try, rates.proposals,
-               100.0 * rates.first_try / rates.proposals, rates.after_repair, 100.0 * rates.after_repair / rates.proposals);
-  }
+  print_llm(db, rates);
   return 0;
 }
 
@@ -159,6 +219,7 @@ int run_runs(const RunsArgs& args) {
     RunDb db = RunDb::open(dir.db_path());
     if (args.action == "show") return show(db, dir.root(), args.json);
     if (args.action == "best") return best(db, args.emit);
+    if (args.action == "calls") return calls(db);
     if (args.action == "lineage") {
       std::optional<Individual> start = args.individual ? db.find(*args.individual) : best_of(db);
       if (!start) {

@@ -31,6 +31,12 @@ struct RunsArgs {
 };
 int run_runs(const RunsArgs& args);
 
+struct LlmPingArgs {
+  std::optional<std::string> config;   // a run configuration (its [llm] table is used)
+  std::vector<std::string> set;        // --set llm.key=value
+};
+int run_llm_ping(const LlmPingArgs& args);
+
 // `revolvec diff --run RUN A B`: two individuals of a run.
 int run_diff_individuals(const std::string& run, int64_t a, int64_t b, bool json, bool color);
 

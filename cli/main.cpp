@@ -194,10 +194,10 @@ Subcommand add_evolve(CLI::App& app) {
 
 Subcommand add_runs(CLI::App& app) {
   auto args = std::make_shared<rv::cli::RunsArgs>();
-  CLI::App* cmd = app.add_subcommand("runs", "Inspect evolution runs: list, show, best, lineage, close-round");
-  cmd->add_option("action", args->action, "list, show, best, lineage or close-round")
+  CLI::App* cmd = app.add_subcommand("runs", "Inspect evolution runs: list, show, best, lineage, calls, close-round");
+  cmd->add_option("action", args->action, "list, show, best, lineage, calls (every LLM call) or close-round")
       ->required()
-      ->check(CLI::IsMember({"list", "show", "best", "lineage", "close-round"}));
+      ->check(CLI::IsMember({"list", "show", "best", "lineage", "calls", "close-round"}));
   cmd->add_option("run", args->run, "The run directory (list: the directory holding runs)");
   cmd->add_option("--individual", args->individual, "lineage: of this individual (default: the best)");
   cmd->add_option("--emit", args->emit, "best: write the best program to this file (- for stdout)");
@@ -209,6 +209,17 @@ Subcommand add_runs(CLI::App& app) {
             }
             return rv::cli::run_runs(*args);
           }};
+}
+
+// `llm ping`: one tiny request to the configured endpoint.
+Subcommand add_llm(CLI::App& app) {
+  auto args = std::make_shared<rv::cli::LlmPingArgs>();
+  CLI::App* cmd = app.add_subcommand("llm", "The LLM endpoint: ping it before a long run");
+  cmd->require_subcommand(1, 1);
+  CLI::App* ping = cmd->add_subcommand("ping", "Send one tiny request and report what works");
+  ping->add_option("config", args->config, "Run configuration (TOML) whose [llm] table names the endpoint");
+  ping->add_option("--set", args->set, "Override a setting: llm.key=value (repeatable)")->allow_extra_args(false);
+  return {cmd, [args] { return rv::cli::run_llm_ping(*args); }};
 }
 
 Subcommand add_feedback(CLI::App& app) {
@@ -235,7 +246,9 @@ std::vector<Subcommand> add_subcommands(CLI::App& app) {
   for (std::vector<Subcommand> group : {add_reference(app), add_trajectories(app)}) {
     all.insert(all.end(), group.begin(), group.end());
   }
-  for (Subcommand s : {add_builtins(app), add_evolve(app), add_runs(app), add_feedback(app)}) all.push_back(s);
+  for (Subcommand s : {add_builtins(app), add_evolve(app), add_runs(app), add_llm(app), add_feedback(app)}) {
+    all.push_back(s);
+  }
   return all;
 }
 

@@ -11,6 +11,7 @@ add_library(rv_compiler STATIC
   types/type.cpp
   syntax/ast.cpp
   syntax/printer.cpp
+  syntax/program_key.cpp
   parse/parse.cpp
   parse/build_ast.cpp
   schema/schema.cpp

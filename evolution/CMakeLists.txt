@@ -6,7 +6,8 @@ find_package(CURL REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 set(prompt_files "")
-foreach(p system init mutation_auto mutation_human crossover_auto crossover_human repair feedback_human)
+foreach(p system init mutation_auto mutation_human crossover_auto crossover_human reflection_auto reflection_human
+         repair feedback_human)
   list(APPEND prompt_files "${p}=${PROJECT_SOURCE_DIR}/prompts/${p}.md")
 endforeach()
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_prompts.cpp"
@@ -29,6 +30,7 @@ add_library(rv_evolution STATIC
   execute/training_result.cpp
   algorithm/sampling.cpp
   algorithm/population.cpp
+  operators/program_index.cpp
   operators/tree_edit.cpp
   operators/gp_mutation.cpp
   operators/gp_crossover.cpp
@@ -41,7 +43,11 @@ add_library(rv_evolution STATIC
   feedback/pair_schedule.cpp
   feedback/human_feedback.cpp
   feedback/feedback_provider.cpp
+  llm/server_error.cpp
+  llm/request_shape.cpp
   llm/chat_client.cpp
+  llm/llm_ledger.cpp
+  llm/llm_ping.cpp
   llm/prompt_library.cpp
   llm/reply_program.cpp
   llm/llm_operator.cpp

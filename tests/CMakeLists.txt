@@ -89,9 +89,12 @@ add_executable(rv_evolution_tests
   evolution/support.cpp
   evolution/fake_llm_server.cpp
   evolution/config_test.cpp
+  evolution/store_test.cpp
   evolution/algorithm_test.cpp
   evolution/offline_test.cpp
-  evolution/llm_test.cpp
+  evolution/llm_client_test.cpp
+  evolution/llm_operator_test.cpp
+  evolution/llm_run_test.cpp
   evolution/run_test.cpp
   evolution/kill_test.cpp
   evolution/slurm_test.cpp
@@ -134,6 +137,7 @@ add_executable(rv_feedback_tests
 target_link_libraries(rv_feedback_tests PRIVATE rv_feedback_server rv_evolution PkgConfig::HTTPLIB doctest::doctest)
 target_compile_definitions(rv_feedback_tests PRIVATE
   REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/feedback_tmp")
 add_dependencies(rv_feedback_tests revolvec rv_fake_trainer)
 revolvec_warnings(rv_feedback_tests)

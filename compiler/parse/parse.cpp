@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <mutex>
+
 #include "RewardLexer.h"
 #include "RewardParser.h"
 #include "antlr4-runtime.h"
@@ -299,9 +301,20 @@ bool only_comments(antlr4::CommonTokenStream& tokens) {
   return true;
 }
 
+// The generated lexer and parser share their DFA caches between instances,
+// and ANTLR's C++ runtime (4.9) does not promise that filling them from
+// several threads at once is safe; the LLM proposals of a generation check
+// their replies at once, so parses take turns (a parse takes under a
+// millisecond once the caches are warm; a request to a model, seconds).
+std::mutex& parser_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 }  // namespace
 
 std::optional<syntax::Program> parse_program(const SourceFile& source, Diagnostics& diags) {
+  std::lock_guard lock(parser_mutex());
   if (find_invalid_utf8(source.text())) {  // load_source checks this; text from elsewhere may not be
     diags.error("RV0003", {}, "text is not valid UTF-8");
     return std::nullopt;
@@ -340,6 +353,7 @@ std::optional<syntax::Program> parse_program(const SourceFile& source, Diagnosti
 }
 
 std::string dump_tokens(const SourceFile& source) {
+  std::lock_guard lock(parser_mutex());
   if (find_invalid_utf8(source.text())) return "";
   antlr4::ANTLRInputStream input(source.text());
   rvgen::RewardLexer lexer(&input);

@@ -54,12 +54,14 @@ std::string variables_text(const std::string& env) {
   return out;
 }
 
-std::string system_prompt(const std::string& env, FeedbackMode mode) {
+std::string system_prompt(const std::string& env, FeedbackMode mode, const PromptsSection& prompts) {
   const envs::EnvEntry* e = envs::find_env(env);
   if (!e) throw std::invalid_argument(fmt::format("unknown environment `{}`", env));
-  std::string fitness = mode == FeedbackMode::Auto
-                            ? fmt::format("Trained policies are scored by this fitness function: {}.", e->task.fitness)
-                            : "Trained policies are judged by people who watch videos of them.";
+  std::string fitness =
+      mode != FeedbackMode::Auto       ? "Trained policies are judged by people who watch videos of them."
+      : prompts.show_fitness_definition ? fmt::format("Trained policies are scored by this fitness function: {}.", e->task.fitness)
+                                        : "Each trained policy gets a fitness score that reflects how well it performs "
+                                          "the task (higher is better).";
   return render_template(prompt_text("system"),
                          {{"title", e->task.title}, {"description", e->task.description},
                           {"max_steps", std::to_string(e->task.max_episode_steps)}, {"actions", e->task.actions},
@@ -69,30 +71,55 @@ std::string system_prompt(const std::string& env, FeedbackMode mode) {
 
 namespace {
 
-std::string parents_text(const std::vector<ParentInfo>& parents, FeedbackMode mode) {
+StatsTextOptions stats_options(const PromptsSection& p) { return {p.max_checkpoints, p.still_threshold}; }
+
+// What one parent's training showed: its score, the judges' remarks (human
+// and simulated feedback) and its component statistics.
+std::string report(const ParentInfo& p, FeedbackMode mode, const PromptsSection& prompts) {
+  std::string out = mode == FeedbackMode::Auto ? fmt::format("Fitness: {:.4g}\n\n", p.fitness)
+                                               : fmt::format("Rating: {:.4g}\n\n", p.fitness);
+  if (mode != FeedbackMode::Auto && !p.feedback.empty()) out += fmt::format("What the judges said: {}\n\n", p.feedback);
+  return out + fmt::format("Component values during training:\n{}\n", component_stats_text(p.component_stats,
+                                                                                                stats_options(prompts)));
+}
+
+std::string parents_text(const std::vector<ParentInfo>& parents, FeedbackMode mode, const PromptsSection& prompts) {
   std::string out;
   int k = 1;
   for (const ParentInfo& p : parents) {
-    const char* score = mode == FeedbackMode::Auto ? "fitness" : "rating";
-    out += fmt::format("## Reward program {} ({} {:.4g})\n\n```rv\n{}```\n\n", k++, score, p.fitness, p.program);
-    if (mode != FeedbackMode::Auto && !p.feedback.empty()) out += fmt::format("What the judges said: {}\n\n", p.feedback);
-    out += fmt::format("Component values during training:\n{}\n\n", component_stats_text(p.component_stats));
+    out += fmt::format("## Reward program {}\n\n```rv\n{}```\n\n{}\n", k++, p.program, report(p, mode, prompts));
   }
   return out;
 }
 
 }  // namespace
 
-std::string operation_prompt(const OperatorRequest& r, FeedbackMode mode) {
+std::string operation_prompt(const OperatorRequest& r, FeedbackMode mode, const PromptsSection& prompts) {
   std::string variant = mode == FeedbackMode::Auto ? "_auto" : "_human";
   switch (r.kind) {
     case OperationKind::Init: return render_template(prompt_text("init"), {});
     case OperationKind::Mutation:
-      return render_template(prompt_text("mutation" + variant), {{"parents", parents_text(r.parents, mode)}});
+      return render_template(prompt_text("mutation" + variant), {{"parents", parents_text(r.parents, mode, prompts)}});
     case OperationKind::Crossover:
-      return render_template(prompt_text("crossover" + variant), {{"parents", parents_text(r.parents, mode)}});
+      return render_template(prompt_text("crossover" + variant), {{"parents", parents_text(r.parents, mode, prompts)}});
+    case OperationKind::Reflection:
+      if (r.parents.empty()) throw std::invalid_argument("a reflection needs the best program");
+      return render_template(prompt_text("reflection" + variant), {{"reflection", report(r.parents[0], mode, prompts)}});
   }
   return "";
+}
+
+std::vector<ChatMessage> conversation(const std::string& env, const OperatorRequest& r, FeedbackMode mode,
+                                   const PromptsSection& prompts) {
+  std::vector<ChatMessage> turns{{"system", system_prompt(env, mode, prompts)}};
+  if (r.kind == OperationKind::Reflection) {
+    OperatorRequest init = r;
+    init.kind = OperationKind::Init;
+    turns.push_back({"user", operation_prompt(init, mode, prompts)});
+    turns.push_back({"assistant", fmt::format("```rv\n{}```", r.parents.at(0).program)});
+  }
+  turns.push_back({"user", operation_prompt(r, mode, prompts)});
+  return turns;
 }
 
 std::string repair_prompt(const std::string& problem) {

@@ -11,6 +11,7 @@ const char* operation_name(OperationKind k) {
     case OperationKind::Init: return "init";
     case OperationKind::Mutation: return "mutation";
     case OperationKind::Crossover: return "crossover";
+    case OperationKind::Reflection: return "reflection";
   }
   return "?";
 }

@@ -47,13 +47,23 @@ Proposal failed(const std::string& op, const std::string& why) {
   return p;
 }
 
-Proposal accepted(std::string op, std::string text, std::string note) {
+Proposal accepted(std::string op, std::string text, std::string note, std::string key) {
   Proposal p;
   p.ok = true;
   p.op = std::move(op);
   p.program = std::move(text);
   p.note = std::move(note);
+  p.key = std::move(key);
   return p;
+}
+
+// The child's key when the run does not have it yet (and claims it): a
+// child equal to a program the run trained is drawn again.
+std::optional<std::string> fresh(const OperatorRequest& r, const std::string& text) {
+  std::optional<std::string> key = program_key_of(text);
+  if (!key) return std::nullopt;
+  if (r.known && r.known->claim(*key)) return std::nullopt;
+  return key;
 }
 
 }  // namespace
@@ -70,6 +80,11 @@ Proposal OfflineOperator::propose(const OperatorRequest& r) {
     case OperationKind::Init: return initialise(r);
     case OperationKind::Mutation: return mutate(r);
     case OperationKind::Crossover: return crossover(r);
+    case OperationKind::Reflection: {  // Eureka without a model: a mutation of the best (docs/evolution.md)
+      Proposal p = mutate(r);
+      if (p.ok) p.note = "eureka with the offline operator: " + p.note;
+      return p;
+    }
   }
   return failed("?", "unknown operation");
 }
@@ -81,7 +96,8 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
   if (!base) return failed("init:expert", "the expert reward does not parse");
   if (r.slot == 0 && r.attempt == 0) {
     auto text = checked_text(*base, nullptr);
-    if (text) return accepted("init:expert", *text, "the environment's expert reward");
+    auto key = text ? fresh(r, *text) : std::nullopt;
+    if (key) return accepted("init:expert", *text, "the environment's expert reward", *key);
   }
   if (rng.uniform() < options_.random_init_fraction) {
     GeneratorOptions g;
@@ -93,7 +109,9 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
     for (int k = 0; k < kDraws; ++k) {
       syntax::Program p = random_program(*schema_, rng.next(), g);
       p.name = fmt::format("random_{}_{}", r.generation, r.slot);
-      if (auto text = checked_text(p, nullptr)) return accepted("init:random", *text, "a random program from the generator");
+      auto text = checked_text(p, nullptr);
+      auto key = text ? fresh(r, *text) : std::nullopt;
+      if (key) return accepted("init:random", *text, "a random program from the generator", *key);
     }
   }
   for (int k = 0; k < kDraws; ++k) {
@@ -104,8 +122,9 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
       if (auto m = mutate_program(p, *schema_, rng, options_.constant_sigma)) notes.push_back(m->note);
     }
     auto text = checked_text(p, nullptr);
-    if (!notes.empty() && text && *text != *checked_text(*base, nullptr)) {
-      return accepted("init:expert-mutated", *text, fmt::format("the expert reward, {}", fmt::join(notes, "; ")));
+    auto key = !notes.empty() && text && *text != *checked_text(*base, nullptr) ? fresh(r, *text) : std::nullopt;
+    if (key) {
+      return accepted("init:expert-mutated", *text, fmt::format("the expert reward, {}", fmt::join(notes, "; ")), *key);
     }
   }
   return failed("init:expert-mutated", fmt::format("no mutation of the expert reward checked in {} draws", kDraws));
@@ -123,7 +142,8 @@ Proposal OfflineOperator::mutate(const OperatorRequest& r) {
     auto m = mutate_program(p, *schema_, rng, options_.constant_sigma);
     if (!m) continue;
     auto text = checked_text(p, &last);
-    if (text && *text != parent_text) return accepted("mutation:" + m->kind, *text, m->note);
+    auto key = text && *text != parent_text ? fresh(r, *text) : std::nullopt;
+    if (key) return accepted("mutation:" + m->kind, *text, m->note, *key);
   }
   return failed("mutation", fmt::format("no mutation checked in {} draws; last: {}", kDraws, last));
 }
@@ -141,7 +161,8 @@ Proposal OfflineOperator::crossover(const OperatorRequest& r) {
     auto done = crossover_programs(child, *b, rng);
     if (!done) continue;
     auto text = checked_text(child, &last);
-    if (text && *text != a_text && *text != b_text) return accepted("crossover", *text, done->note);
+    auto key = text && *text != a_text && *text != b_text ? fresh(r, *text) : std::nullopt;
+    if (key) return accepted("crossover", *text, done->note, *key);
   }
   // Parents too alike (or incompatible) to exchange anything: mutate the first.
   OperatorRequest m = r;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <exception>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -54,7 +55,7 @@ LoopEnd EvolutionLoop::run() {
     phase_ = "proposing";
     db_.set_phase(g, Phase::Proposing);
     report();
-    if (!propose(g)) return stopping() ? LoopEnd::Stopped : LoopEnd::BudgetExhausted;
+    if (!propose(g)) return halt_reason_.value_or(LoopEnd::Stopped);
     phase_ = "training";
     db_.set_phase(g, Phase::Training);
     if (!train(g)) return LoopEnd::Stopped;
@@ -124,7 +125,7 @@ OperatorRequest EvolutionLoop::request_for(int g, int slot, int attempt, int& is
     return r;
   }
   if (is_eureka(c_)) {
-    r.kind = OperationKind::Mutation;
+    r.kind = OperationKind::Reflection;
     r.parents.push_back(parent_info(pop.best()->id));
     island = 0;
     return r;
@@ -140,7 +141,15 @@ OperatorRequest EvolutionLoop::request_for(int g, int slot, int attempt, int& is
   return r;
 }
 
+void EvolutionLoop::known_programs(ProgramIndex& known) const {
+  for (const Individual& i : db_.all()) {
+    if (i.status == Status::Invalid || i.program.empty()) continue;
+    if (std::optional<std::string> key = program_key_of(i.program)) known.add(*key, i.id);
+  }
+}
+
 bool EvolutionLoop::propose(int g) {
+  std::vector<std::pair<int, int>> todo;  // slot, attempts made
   std::vector<Individual> existing = db_.generation(g);
   for (int slot = 0; slot < c_.run.individuals; ++slot) {
     int attempts = 0;
@@ -150,42 +159,84 @@ bool EvolutionLoop::propose(int g) {
       ++attempts;
       filled = filled || i.status != Status::Invalid;
     }
-    for (int a = attempts; !filled && a < c_.run.proposal_attempts; ++a) {
-      if (stopping()) return false;
-      int island = 0;
-      OperatorRequest r = request_for(g, slot, a, island);
-      Proposal p = op_.propose(r);
-      if (!p.ok && p.budget_exhausted) {
-        db_.log(g, 0, "budget", p.diagnostics);
-        return false;
+    if (!filled && attempts < c_.run.proposal_attempts) todo.emplace_back(slot, attempts);
+  }
+  ProgramIndex known;
+  known_programs(known);
+  std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, op_.concurrency())), todo.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    try {
+      for (std::size_t k; !halt_ && (k = next++) < todo.size();) {
+        if (!fill_slot(g, todo[k].first, todo[k].second, known)) halt_ = true;
       }
-      Individual ind;
-      ind.generation = g;
-      ind.slot = slot;
-      ind.attempt = a;
-      ind.island = island;
-      ind.op = p.op;
-      for (const ParentInfo& pi : r.parents) ind.parents.push_back(pi.id);
-      ind.status = p.ok ? Status::Proposed : Status::Invalid;
-      ind.program = p.program;
-      ind.diagnostics = p.diagnostics;
-      ind.operator_note = p.note;
-      ind.llm_calls = p.llm_calls;
-      ind.llm_tokens = p.llm_tokens;
-      ind.compiled_first_try = p.compiled_first_try;
-      ind.repair_rounds = p.repair_rounds;
-      db_.db().transaction([&] {
-        ind.id = db_.insert(ind);
-        db_.log(g, ind.id, p.ok ? "proposed" : "invalid",
-                fmt::format("slot {} attempt {}: {} {}", slot, a, p.op, p.ok ? p.note : p.diagnostics));
-      });
-      if (p.ok) write_file_atomic(dir_.program_path(ind.id), ind.program);
-      if (p.llm_calls > 0) write_transcript(ind);
-      filled = p.ok;
-      report();
+    } catch (...) {
+      std::lock_guard lock(error_mutex);
+      if (!error) error = std::current_exception();
+      halt_ = true;
     }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  return !halt_;
+}
+
+bool EvolutionLoop::fill_slot(int g, int slot, int first_attempt, ProgramIndex& known) {
+  for (int a = first_attempt; a < c_.run.proposal_attempts; ++a) {
+    if (stopping() || halt_) return false;
+    int island = 0;
+    OperatorRequest r = request_for(g, slot, a, island);
+    r.known = &known;
+    Proposal p = op_.propose(r);
+    if (!p.ok && (p.budget_exhausted || p.endpoint_failed)) {
+      std::lock_guard lock(report_mutex_);
+      if (!halt_reason_) {
+        halt_reason_ = p.endpoint_failed ? LoopEnd::EndpointFailed : LoopEnd::BudgetExhausted;
+        stop_message_ = p.diagnostics;
+        db_.log(g, 0, p.endpoint_failed ? "llm-failed" : "budget", p.diagnostics);
+      }
+      return false;
+    }
+    Individual ind = store_proposal(g, slot, a, island, r, p);
+    if (p.ok) known.add(p.key, ind.id);
+    report();
+    if (p.ok) return true;
   }
   return true;
+}
+
+Individual EvolutionLoop::store_proposal(int g, int slot, int a, int island, const OperatorRequest& r,
+                                         const Proposal& p) {
+  Individual ind;
+  ind.generation = g;
+  ind.slot = slot;
+  ind.attempt = a;
+  ind.island = island;
+  ind.op = p.op;
+  for (const ParentInfo& pi : r.parents) ind.parents.push_back(pi.id);
+  ind.status = p.ok ? Status::Proposed : Status::Invalid;
+  ind.program = p.program;
+  ind.diagnostics = p.diagnostics;
+  ind.operator_note = p.note;
+  ind.llm_calls = p.llm_calls;
+  ind.llm_tokens = p.llm_tokens;
+  ind.llm_cost = p.llm_cost;
+  ind.compiled_first_try = p.compiled_first_try;
+  ind.repair_rounds = p.repair_rounds;
+  ind.duplicates = p.duplicates;
+  db_.db().transaction([&] {
+    ind.id = db_.insert(ind);
+    db_.log(g, ind.id, p.ok ? "proposed" : "invalid",
+            fmt::format("slot {} attempt {}: {} {}", slot, a, p.op, p.ok ? p.note : p.diagnostics));
+  });
+  if (p.ok) write_file_atomic(dir_.program_path(ind.id), ind.program);
+  if (p.llm_calls > 0) write_transcript(ind);
+  return ind;
 }
 
 void EvolutionLoop::write_transcript(const Individual& ind) {
@@ -384,13 +435,23 @@ Progress EvolutionLoop::progress() const {
     if (!p.best || *ind->fitness > *p.best) p.best = *ind->fitness, p.best_id = ind->id;
   }
   for (auto& [k, v] : islands) p.islands.push_back(v);
-  p.llm_calls = db_.llm_call_count();
-  p.llm_tokens = db_.llm_token_count();
+  std::vector<LlmUsage> usage = db_.llm_usage();
+  LlmUsage total = total_usage(usage);
+  p.llm_calls = total.calls;
+  p.llm_tokens = total.prompt_tokens + total.completion_tokens;
+  p.llm_estimated_tokens = total.estimated_tokens;
+  p.llm_cost = total.cost;
+  for (const LlmUsage& u : usage) {
+    if (u.generation == current_) p.generation_llm_cost = u.cost;
+  }
+  p.last_call_cost = db_.last_llm_call_cost();
+  p.priced = c_.llm.price_per_million_input > 0 || c_.llm.price_per_million_output > 0;
   p.waiting = feedback_.waiting_for();
   return p;
 }
 
 void EvolutionLoop::report() {
+  std::lock_guard lock(report_mutex_);
   if (hooks_.progress) hooks_.progress(progress());
 }
 

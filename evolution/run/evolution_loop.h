@@ -3,8 +3,11 @@
 // interrupted at any point and redone from what the database holds:
 //   proposing  the operator fills the generation's K slots (initialisation
 //              for generation 0, else mutation or crossover per the
-//              strategy); a slot whose program never checks is retried up to
-//              `proposal_attempts` times, each attempt recorded;
+//              strategy, or Eureka's reflection on the best); a slot whose
+//              program never checks (or repeats one the run has: the
+//              ProgramIndex) is retried up to `proposal_attempts` times,
+//              each attempt recorded; slots are filled
+//              `Operator::concurrency()` at a time;
 //   training   every proposed individual is trained through the executor;
 //              results are read and validated, failures recorded (and
 //              retried up to `training.retries`);
@@ -18,6 +21,8 @@
 
 #include <atomic>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "evolution/execute/executor.h"
@@ -41,7 +46,9 @@ struct Progress {
   std::vector<Island> islands;
   std::optional<double> best;
   int64_t best_id = 0;
-  int64_t llm_calls = 0, llm_tokens = 0;
+  int64_t llm_calls = 0, llm_tokens = 0, llm_estimated_tokens = 0;
+  double llm_cost = 0, generation_llm_cost = 0, last_call_cost = 0;
+  bool priced = false;  // llm.price_per_million_* are set, so costs mean something
   std::string waiting;  // e.g. the open feedback round
 };
 
@@ -51,7 +58,7 @@ struct LoopHooks {
   const std::atomic<bool>* stop = nullptr;        // set by a signal handler: stop cleanly
 };
 
-enum class LoopEnd { Finished, ThresholdReached, Stopped, BudgetExhausted };
+enum class LoopEnd { Finished, ThresholdReached, Stopped, BudgetExhausted, EndpointFailed };
 
 class EvolutionLoop {
  public:
@@ -59,10 +66,15 @@ class EvolutionLoop {
                 FeedbackProvider& feedback, LoopHooks hooks);
   LoopEnd run();
   Progress progress() const;
+  // Why the loop stopped early (the cap, or the endpoint's failure).
+  const std::string& stop_message() const { return stop_message_; }
 
  private:
   void recover();
-  bool propose(int g);   // false: the LLM budget ran out
+  bool propose(int g);   // false: stopped (signal, an LLM cap, the endpoint failed)
+  bool fill_slot(int g, int slot, int first_attempt, ProgramIndex& known);
+  Individual store_proposal(int g, int slot, int attempt, int island, const OperatorRequest& r, const Proposal& p);
+  void known_programs(ProgramIndex& known) const;  // every program of the run that is not invalid
   bool train(int g);     // false: stopped
   bool rate(int g);      // false: stopped
   void select(int g);
@@ -86,6 +98,10 @@ class EvolutionLoop {
   LoopHooks hooks_;
   int current_ = 0;
   std::string phase_ = "starting";
+  std::mutex report_mutex_;           // proposals report from several threads
+  std::atomic<bool> halt_{false};     // a proposal asked the loop to stop
+  std::optional<LoopEnd> halt_reason_;
+  std::string stop_message_;
 };
 
 // The training seed of an individual (the same on every retry and resume).

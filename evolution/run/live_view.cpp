@@ -15,7 +15,14 @@ std::string LiveView::render_line(const Progress& p) const {
       "generation {}/{} {}: proposed {} invalid {} training {} queued {} done {} failed {} | best {} | islands {}",
       p.generation, p.generations - 1, p.phase, p.proposed, p.invalid, p.training, p.queued, p.trained,
       p.failed, best, p.islands.size());
-  if (p.llm_calls) line += fmt::format(" | llm {} calls {} tokens", p.llm_calls, p.llm_tokens);
+  if (p.llm_calls) {
+    line += fmt::format(" | llm {} calls {} tokens{}", p.llm_calls, p.llm_tokens,
+                        p.llm_estimated_tokens ? fmt::format(" ({} estimated)", p.llm_estimated_tokens) : "");
+    if (p.priced) {
+      line += fmt::format(" cost {:.4f} (generation {:.4f}, last call {:.4f})", p.llm_cost, p.generation_llm_cost,
+                          p.last_call_cost);
+    }
+  }
   if (!p.waiting.empty()) line += " | " + p.waiting;
   return line;
 }

@@ -47,6 +47,8 @@ struct Individual {
   int64_t llm_tokens = 0;
   std::optional<bool> compiled_first_try;  // LLM: the first reply's program checked
   int repair_rounds = 0;         // LLM: repair requests used
+  int duplicates = 0;            // LLM: replies rejected as a copy of a program the run already has
+  double llm_cost = 0;           // LLM: what its calls cost (llm.price_per_million_*)
 };
 
 }  // namespace rv::evo

@@ -27,7 +27,7 @@ constexpr const char* kColumns =
     "id, generation, slot, attempt, island, operator, parents, status, program, diagnostics, "
     "operator_note, training_attempts, executor_handle, train_dir, result, raw_fitness, fitness, "
     "feedback, error, selected, llm_calls, llm_tokens, compiled_first_try, repair_rounds, "
-    "training_failures";
+    "training_failures, duplicates, llm_cost";
 
 Individual read_individual(const Statement& s) {
   Individual i;
@@ -56,6 +56,8 @@ Individual read_individual(const Statement& s) {
   if (auto v = s.optional_integer(22)) i.compiled_first_try = *v != 0;
   i.repair_rounds = static_cast<int>(s.integer(23));
   i.training_failures = static_cast<int>(s.integer(24));
+  i.duplicates = static_cast<int>(s.integer(25));
+  i.llm_cost = s.real(26);
   return i;
 }
 
@@ -64,7 +66,8 @@ std::vector<DbValue> mutable_values(const Individual& i) {
           i.program, i.diagnostics, i.operator_note, int64_t{i.training_attempts},
           i.executor_handle, i.train_dir, i.result, opt(i.raw_fitness), opt(i.fitness),
           i.feedback, i.error, opt_bool(i.selected), int64_t{i.llm_calls}, i.llm_tokens,
-          opt_bool(i.compiled_first_try), int64_t{i.repair_rounds}, int64_t{i.training_failures}};
+          opt_bool(i.compiled_first_try), int64_t{i.repair_rounds}, int64_t{i.training_failures},
+          int64_t{i.duplicates}, i.llm_cost};
 }
 
 }  // namespace
@@ -135,11 +138,33 @@ RunDb RunDb::open(const std::string& path) {
   }
   RunDb r(Database::open(path, false));
   std::string version = r.meta("schema_version");
+  if (version == "1") {
+    r.migrate_from_1();
+    version = r.meta("schema_version");
+  }
   if (version != std::to_string(kSchemaVersion)) {
     throw DbError(fmt::format("{}: run database schema version `{}`, this revolvec reads {}", path,
                               version, kSchemaVersion));
   }
   return r;
+}
+
+// Version 2 added what the LLM path records (a call's finish reason, whether
+// its tokens are estimated, its cost; an individual's rejected duplicates
+// and LLM cost). The columns are added with defaults, so runs made before
+// read as if those numbers were zero.
+void RunDb::migrate_from_1() {
+  db_.transaction([&] {
+    db_.exec(R"sql(
+ALTER TABLE individuals ADD COLUMN duplicates INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE individuals ADD COLUMN llm_cost REAL NOT NULL DEFAULT 0;
+ALTER TABLE llm_calls ADD COLUMN finish_reason TEXT NOT NULL DEFAULT '';
+ALTER TABLE llm_calls ADD COLUMN estimated INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE llm_calls ADD COLUMN cost REAL NOT NULL DEFAULT 0;
+)sql");
+    set_meta("schema_version", "2");
+    log(-1, 0, "migrate", "run database schema 1 -> 2 (LLM finish reasons, token estimates, cost; duplicates)");
+  });
 }
 
 void RunDb::create_tables() {
@@ -154,6 +179,7 @@ CREATE TABLE individuals(
   feedback TEXT NOT NULL, error TEXT NOT NULL, selected INTEGER, llm_calls INTEGER NOT NULL,
   llm_tokens INTEGER NOT NULL, compiled_first_try INTEGER, repair_rounds INTEGER NOT NULL,
   training_failures INTEGER NOT NULL, created_at REAL NOT NULL, updated_at REAL NOT NULL,
+  duplicates INTEGER NOT NULL DEFAULT 0, llm_cost REAL NOT NULL DEFAULT 0,
   UNIQUE(generation, slot, attempt));
 CREATE TABLE membership(
   island INTEGER NOT NULL, individual INTEGER NOT NULL REFERENCES individuals(id),
@@ -166,7 +192,8 @@ CREATE TABLE llm_calls(
   id INTEGER PRIMARY KEY, generation INTEGER NOT NULL, slot INTEGER NOT NULL,
   attempt INTEGER NOT NULL, purpose TEXT NOT NULL, request TEXT NOT NULL, response TEXT NOT NULL,
   http_status INTEGER NOT NULL, prompt_tokens INTEGER NOT NULL, completion_tokens INTEGER NOT NULL,
-  latency_ms REAL NOT NULL, retry INTEGER NOT NULL, error TEXT NOT NULL, created_at REAL NOT NULL);
+  latency_ms REAL NOT NULL, retry INTEGER NOT NULL, error TEXT NOT NULL, created_at REAL NOT NULL,
+  finish_reason TEXT NOT NULL DEFAULT '', estimated INTEGER NOT NULL DEFAULT 0, cost REAL NOT NULL DEFAULT 0);
 CREATE TABLE events(
   id INTEGER PRIMARY KEY, time REAL NOT NULL, generation INTEGER, individual INTEGER,
   kind TEXT NOT NULL, message TEXT NOT NULL);
@@ -186,18 +213,21 @@ CREATE TABLE human_ratings(
 }
 
 std::string RunDb::meta(const std::string& key) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare("SELECT value FROM meta WHERE key = ?");
   s.bind(1, key);
   return s.step() ? s.text(0) : std::string();
 }
 
 void RunDb::set_meta(const std::string& key, const std::string& value) {
+  auto guard = db_.lock();
   db_.prepare("INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value")
       .bind_all({key, value})
       .run();
 }
 
 int64_t RunDb::insert(const Individual& ind) {
+  auto guard = db_.lock();
   std::vector<DbValue> values{int64_t{ind.generation}, int64_t{ind.slot}, int64_t{ind.attempt}};
   for (DbValue& v : mutable_values(ind)) values.push_back(std::move(v));
   double t = now_seconds();
@@ -209,8 +239,8 @@ int64_t RunDb::insert(const Individual& ind) {
            "INSERT INTO individuals(generation, slot, attempt, island, operator, parents, status, "
            "program, diagnostics, operator_note, training_attempts, executor_handle, train_dir, "
            "result, raw_fitness, fitness, feedback, error, selected, llm_calls, llm_tokens, "
-           "compiled_first_try, repair_rounds, training_failures, created_at, updated_at) "
-           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+           "compiled_first_try, repair_rounds, training_failures, duplicates, llm_cost, created_at, updated_at) "
+           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind_all(values)
         .run();
     id = db_.last_insert_id();
@@ -219,6 +249,7 @@ int64_t RunDb::insert(const Individual& ind) {
 }
 
 void RunDb::update(const Individual& ind) {
+  auto guard = db_.lock();
   std::vector<DbValue> values = mutable_values(ind);
   values.emplace_back(now_seconds());
   values.emplace_back(ind.id);
@@ -227,7 +258,8 @@ void RunDb::update(const Individual& ind) {
            "UPDATE individuals SET island=?, operator=?, parents=?, status=?, program=?, "
            "diagnostics=?, operator_note=?, training_attempts=?, executor_handle=?, train_dir=?, "
            "result=?, raw_fitness=?, fitness=?, feedback=?, error=?, selected=?, llm_calls=?, "
-           "llm_tokens=?, compiled_first_try=?, repair_rounds=?, training_failures=?, updated_at=? "
+           "llm_tokens=?, compiled_first_try=?, repair_rounds=?, training_failures=?, duplicates=?, llm_cost=?, "
+           "updated_at=? "
            "WHERE id=?")
         .bind_all(values)
         .run();
@@ -235,6 +267,7 @@ void RunDb::update(const Individual& ind) {
 }
 
 std::optional<Individual> RunDb::find(int64_t id) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(fmt::format("SELECT {} FROM individuals WHERE id = ?", kColumns));
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
@@ -242,6 +275,7 @@ std::optional<Individual> RunDb::find(int64_t id) const {
 }
 
 std::vector<Individual> RunDb::generation(int g) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(fmt::format(
       "SELECT {} FROM individuals WHERE generation = ? ORDER BY slot, attempt", kColumns));
   s.bind(1, int64_t{g});
@@ -251,6 +285,7 @@ std::vector<Individual> RunDb::generation(int g) const {
 }
 
 std::vector<Individual> RunDb::all() const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(fmt::format("SELECT {} FROM individuals ORDER BY id", kColumns));
   std::vector<Individual> out;
   while (s.step()) out.push_back(read_individual(s));
@@ -258,6 +293,7 @@ std::vector<Individual> RunDb::all() const {
 }
 
 std::optional<Phase> RunDb::phase(int g) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare("SELECT phase FROM generations WHERE generation = ?");
   s.bind(1, int64_t{g});
   if (!s.step()) return std::nullopt;
@@ -265,6 +301,7 @@ std::optional<Phase> RunDb::phase(int g) const {
 }
 
 void RunDb::set_phase(int g, Phase p) {
+  auto guard = db_.lock();
   double t = now_seconds();
   db_.transaction([&] {
     db_.prepare("INSERT INTO generations(generation, phase, started_at) VALUES(?, ?, ?) "
@@ -280,18 +317,21 @@ void RunDb::set_phase(int g, Phase p) {
 }
 
 void RunDb::set_generation_summary(int g, double best, double mean, int trained, int failed) {
+  auto guard = db_.lock();
   db_.prepare("UPDATE generations SET best = ?, mean = ?, trained = ?, failed = ? WHERE generation = ?")
       .bind_all({best, mean, int64_t{trained}, int64_t{failed}, int64_t{g}})
       .run();
 }
 
 int RunDb::last_generation() const {
+  auto guard = db_.lock();
   Statement s = db_.prepare("SELECT MAX(generation) FROM generations");
   if (!s.step() || s.is_null(0)) return -1;
   return static_cast<int>(s.integer(0));
 }
 
 std::vector<Member> RunDb::members_before(int g) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(
       "SELECT island, individual, joined FROM membership WHERE joined < ?1 AND "
       "(left_at IS NULL OR left_at >= ?1) ORDER BY island, joined, individual");
@@ -304,6 +344,7 @@ std::vector<Member> RunDb::members_before(int g) const {
 }
 
 std::vector<Member> RunDb::current_members() const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(
       "SELECT island, individual, joined FROM membership WHERE left_at IS NULL "
       "ORDER BY island, joined, individual");
@@ -315,59 +356,102 @@ std::vector<Member> RunDb::current_members() const {
 }
 
 void RunDb::add_member(int island, int64_t individual, int generation, const std::string& reason) {
+  auto guard = db_.lock();
   db_.prepare("INSERT INTO membership(island, individual, joined, reason) VALUES(?, ?, ?, ?)")
       .bind_all({int64_t{island}, individual, int64_t{generation}, reason})
       .run();
 }
 
 void RunDb::remove_member(int island, int64_t individual, int generation) {
+  auto guard = db_.lock();
   db_.prepare("UPDATE membership SET left_at = ? WHERE island = ? AND individual = ? AND left_at IS NULL")
       .bind_all({int64_t{generation}, int64_t{island}, individual})
       .run();
 }
 
 void RunDb::add_llm_call(const LlmCallRecord& c) {
+  auto guard = db_.lock();
   db_.transaction([&] {
     db_.prepare(
            "INSERT INTO llm_calls(generation, slot, attempt, purpose, request, response, "
-           "http_status, prompt_tokens, completion_tokens, latency_ms, retry, error, created_at) "
-           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)")
+           "http_status, prompt_tokens, completion_tokens, latency_ms, retry, error, created_at, finish_reason, "
+           "estimated, cost) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind_all({int64_t{c.generation}, int64_t{c.slot}, int64_t{c.proposal_attempt}, c.purpose,
                    c.request, c.response, int64_t{c.http_status}, c.prompt_tokens,
-                   c.completion_tokens, c.latency_ms, int64_t{c.attempt}, c.error, now_seconds()})
+                   c.completion_tokens, c.latency_ms, int64_t{c.attempt}, c.error, now_seconds(),
+                   c.finish_reason, int64_t{c.estimated ? 1 : 0}, c.cost})
         .run();
   });
 }
 
 std::vector<LlmCallRecord> RunDb::llm_calls(int generation, int slot, int attempt) const {
+  auto guard = db_.lock();
   Statement s = db_.prepare(
       "SELECT purpose, request, response, http_status, prompt_tokens, completion_tokens, "
-      "latency_ms, retry, error FROM llm_calls WHERE generation = ? AND slot = ? AND attempt = ? "
+      "latency_ms, retry, error, finish_reason, estimated, cost FROM llm_calls "
+      "WHERE generation = ? AND slot = ? AND attempt = ? "
       "ORDER BY id");
   s.bind_all({int64_t{generation}, int64_t{slot}, int64_t{attempt}});
   std::vector<LlmCallRecord> out;
   while (s.step()) {
     LlmCallRecord c{generation, slot, attempt, s.text(0), s.text(1), s.text(2),
                     static_cast<int>(s.integer(3)), s.integer(4), s.integer(5), s.real(6),
-                    static_cast<int>(s.integer(7)), s.text(8)};
+                    static_cast<int>(s.integer(7)), s.text(8), s.text(9), s.integer(10) != 0, s.real(11)};
     out.push_back(std::move(c));
   }
   return out;
 }
 
 int64_t RunDb::llm_call_count() const {
+  auto guard = db_.lock();
   Statement s = db_.prepare("SELECT COUNT(*) FROM llm_calls");
   s.step();
   return s.integer(0);
 }
 
 int64_t RunDb::llm_token_count() const {
+  auto guard = db_.lock();
   Statement s = db_.prepare("SELECT COALESCE(SUM(prompt_tokens + completion_tokens), 0) FROM llm_calls");
   s.step();
   return s.integer(0);
 }
 
+std::vector<LlmUsage> RunDb::llm_usage() const {
+  auto guard = db_.lock();
+  Statement s = db_.prepare(
+      "SELECT generation, COUNT(*), SUM(error != ''), COALESCE(SUM(prompt_tokens), 0), "
+      "COALESCE(SUM(completion_tokens), 0), COALESCE(SUM(CASE WHEN estimated THEN prompt_tokens + completion_tokens "
+      "ELSE 0 END), 0), COALESCE(SUM(cost), 0) FROM llm_calls GROUP BY generation ORDER BY generation");
+  std::vector<LlmUsage> out;
+  while (s.step()) {
+    out.push_back({static_cast<int>(s.integer(0)), s.integer(1), s.integer(2), s.integer(3), s.integer(4),
+                   s.integer(5), s.real(6)});
+  }
+  return out;
+}
+
+double RunDb::last_llm_call_cost() const {
+  auto guard = db_.lock();
+  Statement s = db_.prepare("SELECT cost FROM llm_calls ORDER BY id DESC LIMIT 1");
+  return s.step() ? s.real(0) : 0.0;
+}
+
+LlmUsage total_usage(const std::vector<LlmUsage>& per_generation) {
+  LlmUsage t;
+  t.generation = -1;
+  for (const LlmUsage& u : per_generation) {
+    t.calls += u.calls;
+    t.failed += u.failed;
+    t.prompt_tokens += u.prompt_tokens;
+    t.completion_tokens += u.completion_tokens;
+    t.estimated_tokens += u.estimated_tokens;
+    t.cost += u.cost;
+  }
+  return t;
+}
+
 void RunDb::log(int generation, int64_t individual, const std::string& kind, const std::string& message) {
+  auto guard = db_.lock();
   db_.prepare("INSERT INTO events(time, generation, individual, kind, message) VALUES(?, ?, ?, ?, ?)")
       .bind_all({now_seconds(), int64_t{generation}, individual ? DbValue(individual) : DbValue(),
                  kind, message})
@@ -375,6 +459,7 @@ void RunDb::log(int generation, int64_t individual, const std::string& kind, con
 }
 
 std::string RunDb::canonical_dump() const {
+  auto guard = db_.lock();
   std::string out;
   Statement s = db_.prepare(
       "SELECT id, generation, slot, attempt, island, operator, parents, status, program, "

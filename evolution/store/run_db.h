@@ -49,15 +49,29 @@ struct LlmCallRecord {
   double latency_ms = 0;
   int attempt = 0;         // retry number
   std::string error;       // "" on success
+  std::string finish_reason;  // the reply's (stop, length, ...; "" without a reply)
+  bool estimated = false;  // the token counts are estimated from the text (the server sent no usage)
+  double cost = 0;         // from the token counts and llm.price_per_million_*
 };
+
+// LLM use of one generation (or, from total_usage, of the run).
+struct LlmUsage {
+  int generation = 0;
+  int64_t calls = 0, failed = 0;
+  int64_t prompt_tokens = 0, completion_tokens = 0;
+  int64_t estimated_tokens = 0;  // of those, estimated from the text
+  double cost = 0;
+};
+LlmUsage total_usage(const std::vector<LlmUsage>& per_generation);
 
 class RunDb {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
 
   // Creates the file and its tables (fails if the database exists).
   static RunDb create(const std::string& path, const std::string& config_toml);
-  // Opens an existing run; checks the schema version.
+  // Opens an existing run; checks the schema version and brings a run made
+  // by an older revolvec up to date (additive changes only).
   static RunDb open(const std::string& path);
 
   Database& db() { return db_; }
@@ -87,6 +101,8 @@ class RunDb {
   std::vector<LlmCallRecord> llm_calls(int generation, int slot, int attempt) const;
   int64_t llm_call_count() const;
   int64_t llm_token_count() const;
+  std::vector<LlmUsage> llm_usage() const;  // per generation that made calls
+  double last_llm_call_cost() const;        // 0 without calls
 
   void log(int generation, int64_t individual, const std::string& kind, const std::string& message);
 
@@ -97,6 +113,7 @@ class RunDb {
  private:
   explicit RunDb(Database db) : db_(std::move(db)) {}
   void create_tables();
+  void migrate_from_1();
   Database db_;
 };
 

@@ -107,7 +107,7 @@ Database Database::open(const std::string& path, bool create) {
 }
 
 Database::Database(Database&& o) noexcept
-    : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)), depth_(o.depth_) {}
+    : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)), depth_(o.depth_), mutex_(std::move(o.mutex_)) {}
 
 Database& Database::operator=(Database&& o) noexcept {
   if (this != &o) {
@@ -115,6 +115,7 @@ Database& Database::operator=(Database&& o) noexcept {
     db_ = std::exchange(o.db_, nullptr);
     path_ = std::move(o.path_);
     depth_ = o.depth_;
+    mutex_ = std::move(o.mutex_);
   }
   return *this;
 }
@@ -134,6 +135,7 @@ void Database::exec(std::string_view sql) const {
 }
 
 void Database::transaction(const std::function<void()>& body) {
+  std::unique_lock guard = lock();
   if (depth_ > 0) {
     ++depth_;
     try {

@@ -6,12 +6,19 @@
 // synchronous=FULL. Statements bind by position and read columns by index;
 // errors throw `DbError` carrying SQLite's message and the statement text,
 // so nothing is lost on the way to the user.
+//
+// One connection may serve several threads (the LLM proposals of a
+// generation run at once): `lock()` holds the connection's recursive mutex,
+// and a transaction holds it from BEGIN to COMMIT, so another thread's
+// statements never land inside it.
 #pragma once
 
 #include <sqlite3.h>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -75,12 +82,16 @@ class Database {
   void transaction(const std::function<void()>& body);
   int64_t last_insert_id() const;
   const std::string& path() const { return path_; }
+  // Held around a sequence of statements that must not interleave with
+  // another thread's.
+  std::unique_lock<std::recursive_mutex> lock() const { return std::unique_lock(*mutex_); }
 
  private:
   Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
   sqlite3* db_ = nullptr;
   std::string path_;
   int depth_ = 0;
+  std::unique_ptr<std::recursive_mutex> mutex_ = std::make_unique<std::recursive_mutex>();
 };
 
 }  // namespace rv::evo

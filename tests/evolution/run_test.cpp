@@ -22,10 +22,12 @@ std::vector<Individual> individuals(const std::string& dir) {
   return RunDb::open(RunDir(dir).db_path()).all();
 }
 
+// Each name gets its own temperature: programs that differ only in their
+// comments and names are the same program to the run (and not trained twice).
 std::string program(const std::string& directive, const std::string& name) {
   return "```rv\n# fake-trainer: " + directive + "\nreward " + name +
          " for pendulum(pole_angle: float, cart_position: float) {\n"
-         "    let angle_temp = 0.1\n"
+         "    let angle_temp = 0." + std::to_string(11 + (name[0] - 'a')) + "\n"
          "    component upright = exp(-abs(pole_angle) / angle_temp)\n"
          "    component centre = -abs(cart_position)\n}\n```\n";
 }
@@ -92,6 +94,7 @@ TEST_CASE("run: crashes, hangs, garbage, NaN and missing results fail their indi
   c.llm.api_key_env = "";
   c.llm.backoff_seconds = 0.01;
   c.llm.timeout_seconds = 5;
+  c.llm.fail_fast_after = 1000;  // when the script runs out the fake answers 500 to everything: not the point here
   c.training.timeout_seconds = 1.5;
   c.training.retries = 1;
   std::string dir = temp_dir("failures");

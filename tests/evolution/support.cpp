@@ -1,5 +1,8 @@
 #include "support.h"
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <filesystem>
 
 #include "evolution/execute/executor.h"
@@ -14,6 +17,31 @@ namespace fs = std::filesystem;
 
 const char* revolvec_binary() { return REVOLVEC_BINARY; }
 const char* fake_trainer_binary() { return FAKE_TRAINER; }
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+CommandOutput run_command(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+  std::string line = "env";
+  for (const std::string& e : env) line += " " + shell_quote(e);
+  for (const std::string& a : argv) line += " " + shell_quote(a);
+  line += " 2>&1";
+  CommandOutput out;
+  FILE* p = popen(line.c_str(), "r");
+  if (!p) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, p)) > 0;) out.output.append(buffer, n);
+  int status = pclose(p);
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return out;
+}
 
 std::string temp_dir(const std::string& name) {
   fs::path p = fs::path(TEST_TMP_DIR) / name;

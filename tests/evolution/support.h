@@ -23,6 +23,15 @@ LoopEnd evolve(const RunConfig& c, const std::string& dir, const std::atomic<boo
 // The canonical dump of the run database in `dir`.
 std::string dump(const std::string& dir);
 
+// Runs a command (argv[0] found on PATH or given as a path) with extra
+// environment variables; returns its exit code and what it printed on
+// stdout and stderr together.
+struct CommandOutput {
+  int exit_code = -1;
+  std::string output;
+};
+CommandOutput run_command(const std::vector<std::string>& argv, const std::vector<std::string>& env = {});
+
 const char* revolvec_binary();
 const char* fake_trainer_binary();
 

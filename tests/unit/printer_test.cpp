@@ -7,6 +7,7 @@
 
 #include "compiler/parse/parse.h"
 #include "compiler/syntax/printer.h"
+#include "compiler/syntax/program_key.h"
 #include "tests/unit/test_support.h"
 
 namespace rv::test {
@@ -153,6 +154,37 @@ TEST_CASE("fmt round trip on random expression trees") {
     const Expr& back = *std::get<ComponentStmt>(p->body.statements[0].node).value;
     CHECK_MESSAGE(equal(*e, back), "round trip changed the tree: " << text << " -> " << print_expr(back));
   }
+}
+
+}  // namespace
+}  // namespace rv::test
+
+namespace rv::test {
+namespace {
+
+std::string key_of(const std::string& text) {
+  std::optional<syntax::Program> p = parse_text(text);
+  REQUIRE(p);
+  return syntax::program_key(std::move(*p));
+}
+
+TEST_CASE("program keys ignore what does not change the reward, and nothing else") {
+  std::string base = "reward a for loop(speed: float, collision: bool) {\n  let t = 2.0\n"
+                     "  component fast = exp(-abs(speed - 9.75) / t)\n  component crash = if collision then -1.0 else 0.0\n}\n";
+  std::string noisy = "# an echo of the parent, reformatted\nreward other_name for loop(collision: bool,  # crashes\n"
+                      "    speed: float) {\n\n  let t = 2.0   # temperature\n  component fast = exp(-abs(speed - 9.75) / (t))\n"
+                      "  # the crash term\n  component crash = if collision then -1.0 else 0.0\n}\n# end\n";
+  CHECK(key_of(base) == key_of(noisy));
+  CHECK(key_of(base).find("reward _ for loop(collision: bool, speed: float)") != std::string::npos);
+  std::string other_constant = base;
+  other_constant.replace(other_constant.find("2.0"), 3, "2.5");
+  CHECK(key_of(base) != key_of(other_constant));
+  std::string other_env = base;
+  other_env.replace(other_env.find("for loop"), 8, "for driving");
+  CHECK(key_of(base) != key_of(other_env));
+  std::string renamed_component = base;
+  renamed_component.replace(renamed_component.find("fast ="), 4, "quick");
+  CHECK(key_of(base) != key_of(renamed_component));
 }
 
 }  // namespace
