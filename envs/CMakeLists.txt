@@ -4,9 +4,11 @@
 set(env_names driving humanoid door loop pendulum)
 set(schema_files "")
 set(expert_files "")
+set(aspect_files "")
 foreach(env ${env_names})
   list(APPEND schema_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/schema.toml")
   list(APPEND expert_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/expert.rv")
+  list(APPEND aspect_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/aspects.rv")
 endforeach()
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp"
   NAMESPACE rv::envs FUNCTION embedded_schemas FILES ${schema_files})
@@ -21,6 +23,8 @@ endif()
 
 revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
   NAMESPACE rv::envs FUNCTION embedded_experts FILES ${expert_files})
+revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_aspects.cpp"
+  NAMESPACE rv::envs FUNCTION embedded_aspects FILES ${aspect_files})
 set(model_files "")
 foreach(env humanoid door pendulum)
   list(APPEND model_files "${env}=${CMAKE_CURRENT_SOURCE_DIR}/${env}/${env}.xml")
@@ -45,6 +49,7 @@ add_library(rv_environments STATIC
   core/fitness.cpp
   core/trajectory.cpp
   core/baseline_policy.cpp
+  core/aspects.cpp
   driving/road_map.cpp
   driving/traffic.cpp
   driving/driving_env.cpp
@@ -56,6 +61,7 @@ add_library(rv_environments STATIC
   door/door_env.cpp
   registry.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/embedded_experts.cpp"
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_aspects.cpp"
   "${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cpp")
 target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_environments PUBLIC rv_envs fmt::fmt mujoco::mujoco

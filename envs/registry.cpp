@@ -15,18 +15,19 @@
 namespace rv::envs {
 
 std::span<const EmbeddedFile> embedded_experts();  // generated from envs/*/expert.rv
+std::span<const EmbeddedFile> embedded_aspects();  // generated from envs/*/aspects.rv
 
 namespace {
 
-std::string_view expert_text(std::string_view name) {
-  for (const EmbeddedFile& f : embedded_experts()) {
+std::string_view embedded_text(std::span<const EmbeddedFile> files, std::string_view name, const char* what) {
+  for (const EmbeddedFile& f : files) {
     if (f.name == name) return f.text;
   }
-  throw std::logic_error(fmt::format("no expert reward embedded for `{}`", name));
+  throw std::logic_error(fmt::format("no {} embedded for `{}`", what, name));
 }
 
 struct Text {
-  std::vector<std::string> aspects;
+  std::vector<AspectMeasure> aspects;
   std::string fitness, actions, observation;
 };
 
@@ -34,10 +35,27 @@ EnvEntry entry(std::string_view name, std::unique_ptr<Env> (*make)(), Text text,
                bool small) {
   const Schema* schema = builtin_schemas().find(name);
   if (!schema) throw std::logic_error(fmt::format("no schema for environment `{}`", name));
-  EnvEntry e{name, make, {}, expert_text(name), small};
-  e.task = {std::string(name), schema->title, schema->description, std::move(text.aspects),
+  EnvEntry e{name, make, {}, embedded_text(embedded_experts(), name, "expert reward"), small, std::move(text.aspects),
+             embedded_text(embedded_aspects(), name, "aspects program")};
+  std::vector<std::string> labels;
+  for (const AspectMeasure& a : e.aspect_measures) labels.push_back(a.label);
+  e.task = {std::string(name), schema->title, schema->description, std::move(labels),
             std::move(text.fitness), std::move(text.actions), std::move(text.observation), max_steps};
   return e;
+}
+
+constexpr AspectOver kMean = AspectOver::Mean, kMin = AspectOver::Min, kMax = AspectOver::Max;
+
+// The street grid's aspects; the loop (no other cars, no intersections)
+// has no collision aspect and calls the turns corners.
+std::vector<AspectMeasure> driving_aspects(bool street_grid) {
+  std::vector<AspectMeasure> a;
+  if (street_grid) a.push_back({"collision avoidance", "collision_avoidance", kMin});
+  a.push_back({"lane keeping", "lane_keeping", kMean});
+  a.push_back({"managing consistent speed", "consistent_speed", kMean});
+  a.push_back({"smooth steering", "smooth_steering", kMean});
+  a.push_back({street_grid ? "intersection and turn handling" : "corner handling", "turn_handling", kMean});
+  return a;
 }
 
 const char* kDrivingActions =
@@ -67,13 +85,12 @@ std::vector<EnvEntry> build_registry() {
       "15 m/s or farther than 4 m from the nearest waypoint, else the mean of a speed score (1 in "
       "[8, 11.5] m/s) and a distance score (1 within 0.5 m of a waypoint, 0 beyond 1 m)";
   r.push_back(entry("driving", make_driving,
-                    {{"collision avoidance", "lane keeping", "managing consistent speed",
-                      "smooth steering", "intersection and turn handling"},
-                     eq2, kDrivingActions, kDrivingObservation},
+                    {driving_aspects(true), eq2, kDrivingActions, kDrivingObservation},
                     1000, false));
   r.push_back(entry("humanoid", make_humanoid,
-                    {{"stays upright", "forward speed", "human-like gait", "natural arm movement",
-                      "keeps a straight course"},
+                    {{{"stays upright", "stays_upright", kMin}, {"forward speed", "forward_speed", kMean},
+                      {"human-like gait", "human_like_gait", kMean}, {"natural arm movement", "natural_arms", kMean},
+                      {"keeps a straight course", "straight_course", kMean}},
                      "Eq. 3: the mean forward velocity of the centre of mass over the episode if "
                      "the humanoid stayed upright for all 1000 steps, else 0",
                      "17 motor commands in [-0.4, 0.4] (abdomen y, z, x; right hip x, z, y, knee; "
@@ -84,8 +101,9 @@ std::vector<EnvEntry> build_registry() {
                      "are included"},
                     1000, false));
   r.push_back(entry("door", make_door,
-                    {{"reaches for the handle", "turns the latch", "pulls the door open",
-                      "opens the door quickly", "smooth, natural hand motion"},
+                    {{{"reaches for the handle", "reaches_handle", kMax}, {"turns the latch", "turns_latch", kMax},
+                      {"pulls the door open", "pulls_open", kMax}, {"opens the door quickly", "opens_quickly", kMean},
+                      {"smooth, natural hand motion", "smooth_motion", kMean}},
                      "Eq. 4: on success (hinge angle 1.35 rad) in `steps` steps, -steps/700 + "
                      "75/70 (1.0 at 50 steps or fewer, 0.5 at 400); 0 when the door is not opened",
                      "28 servo targets in [-1, 1] (clipped), each mapped to its joint's control "
@@ -95,13 +113,12 @@ std::vector<EnvEntry> build_registry() {
                      "rad, else -1)"},
                     400, false));
   r.push_back(entry("loop", make_loop,
-                    {{"lane keeping", "managing consistent speed", "smooth steering",
-                      "corner handling"},
-                     eq2, kDrivingActions, kDrivingObservation},
+                    {driving_aspects(false), eq2, kDrivingActions, kDrivingObservation},
                     500, true));
   r.push_back(entry("pendulum", make_pendulum,
-                    {{"keeps the pole upright", "keeps the cart near the middle",
-                      "gentle, smooth pushes"},
+                    {{{"keeps the pole upright", "pole_upright", kMin},
+                      {"keeps the cart near the middle", "cart_centred", kMean},
+                      {"gentle, smooth pushes", "gentle_pushes", kMean}},
                      "the fraction of the 1000 steps the pole stayed within 0.2 rad of vertical",
                      "one force command in [-3, 3] (clipped), times gear 100, on the cart",
                      "4 values: cart position, pole angle, cart velocity, pole angular velocity"},

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "envs/core/aspects.h"
 #include "envs/core/env.h"
 
 namespace rv::envs {
@@ -20,6 +21,10 @@ struct EnvEntry {
   TaskInfo task;
   std::string_view expert_program;  // text of envs/<name>/expert.rv
   bool small = false;               // a fast environment for tests, demos and quick presets
+  // How each aspect of task.aspects is measured (envs/core/aspects.h) by
+  // the components of envs/<name>/aspects.rv.
+  std::vector<AspectMeasure> aspect_measures;
+  std::string_view aspects_program;
 };
 
 // Every environment, the paper's three first.

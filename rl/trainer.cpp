@@ -11,9 +11,11 @@
 #include <numeric>
 #include <sstream>
 
+#include "compiler/frontend.h"
 #include "envs/core/fitness.h"
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
+#include "envs/schemas.h"
 #include "rl/agent.h"
 #include "runtime/reward_evaluator.h"
 
@@ -298,12 +300,25 @@ bool Run::try_resume() {
   return true;
 }
 
-// Deterministic-policy episodes scored by the fitness function; the first
-// record_episodes of them are saved as trajectories.
+// The task's aspects program (envs/<task>/aspects.rv), compiled: what the
+// evaluation episodes tell a simulated judge about each aspect.
+CompiledReward compile_aspects(const envs::EnvEntry& e) {
+  FrontendResult r = check_text("aspects.rv", std::string(e.aspects_program), envs::builtin_schemas());
+  if (!r.ok()) throw std::logic_error("the aspects program of `" + std::string(e.name) + "` does not check");
+  return compile_reward(*r.checked, {OptLevel::O2});
+}
+
+// Deterministic-policy episodes scored by the fitness function and the
+// task's aspect measures; the first record_episodes of them are saved as
+// trajectories.
 json Run::evaluate() {
   std::unique_ptr<envs::Env> env = envs::make_env(env_name_);
   std::unique_ptr<envs::FitnessMeter> meter = envs::make_fitness_meter(env_name_);
-  std::vector<double> out(reward_.output_count()), fitness, returns, env_returns, lengths;
+  const envs::EnvEntry& entry = *envs::find_env(env_name_);
+  CompiledReward aspects = compile_aspects(entry);
+  envs::AspectMeter aspect_meter(entry.aspect_measures, aspects.output_names());
+  std::vector<double> out(reward_.output_count()), aspect_out(aspects.output_count());
+  std::vector<double> fitness, returns, env_returns, lengths;
   std::vector<NonFiniteCounts> counts(out.size());
   json trajectories = json::array();
   std::vector<float> obs(env->observation_size());
@@ -320,11 +335,14 @@ json Run::evaluate() {
       envs::StepResult r = env->step(action);
       meter->observe(*env, r);
       reward_.evaluate(env->variables().data(), out.data());
+      aspects.evaluate(env->variables().data(), aspect_out.data());
+      aspect_meter.step(aspect_out);
       apply_nonfinite_policy(out, {NonFinitePolicy::Bound, cfg_.nonfinite.bound}, counts);
       ret += out[0];
       env_ret += env->reward();
       if (k < cfg_.record_episodes) t.record(*env, action, r);
     }
+    aspect_meter.end_episode();
     fitness.push_back(meter->episode_fitness());
     returns.push_back(ret);
     env_returns.push_back(env_ret);
@@ -335,9 +353,11 @@ json Run::evaluate() {
       trajectories.push_back(name);
     }
   }
+  json aspect_scores = json::object();
+  for (const auto& [label, score] : aspect_meter.scores()) aspect_scores[label] = score;
   return {{"episodes", cfg_.eval_episodes}, {"fitness", fitness}, {"returns", returns},
           {"env_returns", env_returns}, {"lengths", lengths},
-          {"mean_fitness", envs::mean_fitness(fitness)}, {"trajectories", trajectories}};
+          {"mean_fitness", envs::mean_fitness(fitness)}, {"trajectories", trajectories}, {"aspects", aspect_scores}};
 }
 
 json Run::result_json(const std::string& status, const std::string& error, const json& eval) {
@@ -367,6 +387,7 @@ json Run::result_json(const std::string& status, const std::string& error, const
     r["fitness"] = eval["mean_fitness"];
     r["evaluation"] = eval;
     r["trajectories"] = eval["trajectories"];
+    r["aspects"] = eval["aspects"];
     r["policy"] = "policy.pt";
   }
   return r;

@@ -36,6 +36,7 @@ add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<T
 add_executable(rv_env_tests
   env/main.cpp
   env/core_test.cpp
+  env/aspects_test.cpp
   env/fitness_test.cpp
   env/driving_test.cpp
   env/pendulum_test.cpp
@@ -44,7 +45,7 @@ add_executable(rv_env_tests
   env/trajectory_test.cpp
   env/render_test.cpp
   env/expert_program_test.cpp)
-target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render rv_runtime doctest::doctest)
+target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render rv_runtime rv_compiler doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)
@@ -95,6 +96,7 @@ add_executable(rv_evolution_tests
   evolution/llm_client_test.cpp
   evolution/llm_operator_test.cpp
   evolution/llm_run_test.cpp
+  evolution/simulated_test.cpp
   evolution/run_test.cpp
   evolution/kill_test.cpp
   evolution/slurm_test.cpp

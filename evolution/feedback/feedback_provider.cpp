@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "envs/core/trajectory.h"
@@ -73,11 +74,23 @@ class AutoFeedback : public FeedbackProvider {
   std::string definition_;
 };
 
+// The aspect scores a training measured (result.json "aspects"), by label.
+std::map<std::string, double> aspect_scores(const Individual& i) {
+  std::map<std::string, double> out;
+  auto j = nlohmann::json::parse(i.result, nullptr, false);
+  if (j.is_discarded() || !j.contains("aspects") || !j["aspects"].is_object()) return out;
+  for (const auto& [label, v] : j["aspects"].items()) {
+    if (v.is_number()) out[label] = v.get<double>();
+  }
+  return out;
+}
+
 class SimulatedFeedback : public FeedbackProvider {
  public:
   SimulatedFeedback(const RunConfig& c, std::vector<std::string> aspects)
-      : seed_(c.run.seed), noise_(c.feedback.noise), comparisons_(c.feedback.comparisons),
-        rating_(c.feedback.rating), aspects_(std::move(aspects)) {}
+      : seed_(c.run.seed), noise_(c.feedback.noise), tie_weight_(c.feedback.tie_weight),
+        aspect_noise_(c.feedback.aspect_noise), comparisons_(c.feedback.comparisons), rating_(c.feedback.rating),
+        aspects_(std::move(aspects)) {}
 
   bool rate(RunDb& db, int g) override {
     std::vector<Individual> children = trained(db, g);
@@ -109,26 +122,36 @@ class SimulatedFeedback : public FeedbackProvider {
     for (int k = 0; k < comparisons_; ++k) {
       Rng rng = stream(seed_, g, c.slot, k, Purpose::Feedback);
       const Individual& o = *others[rng.below(others.size())];
-      double p = 1.0 / (1.0 + std::exp(-(*c.raw_fitness - *o.raw_fitness) / noise_));
       Comparison cmp;
       cmp.round = g;
       cmp.left = c.id;
       cmp.right = o.id;
-      cmp.outcome = rng.uniform() < p ? Outcome::LeftWins : Outcome::RightWins;
-      tick(rng, p, cmp.left_satisfactory, cmp.left_needs_work);
-      tick(rng, 1 - p, cmp.right_satisfactory, cmp.right_needs_work);
+      cmp.outcome = simulated_outcome(*c.raw_fitness, *o.raw_fitness, noise_, tie_weight_, rng);
+      double p_left = 1.0 / (1.0 + std::exp(-(*c.raw_fitness - *o.raw_fitness) / noise_));
+      tick(rng, c, p_left, cmp.left_satisfactory, cmp.left_needs_work);
+      tick(rng, o, 1 - p_left, cmp.right_satisfactory, cmp.right_needs_work);
       cmp.evaluator = "simulated";
       cmp.submission = fmt::format("simulated:{}:{}:{}", g, c.id, k);
       submit_comparison(db, cmp);
     }
   }
 
-  void tick(Rng& rng, double p, std::vector<std::string>& good, std::vector<std::string>& bad) {
-    for (const std::string& a : aspects_) (rng.uniform() < p ? good : bad).push_back(a);
+  // Each aspect of one side, ticked satisfactory with probability
+  // logistic((score - 0.5) / aspect_noise) from the aspect's measured score;
+  // a training that measured no aspects (an external trainer) falls back to
+  // the side's chance of winning.
+  void tick(Rng& rng, const Individual& side, double p_win, std::vector<std::string>& good,
+            std::vector<std::string>& bad) {
+    std::map<std::string, double> scores = aspect_scores(side);
+    for (const std::string& a : aspects_) {
+      auto it = scores.find(a);
+      double p = it == scores.end() ? p_win : 1.0 / (1.0 + std::exp(-(it->second - 0.5) / aspect_noise_));
+      (rng.uniform() < p ? good : bad).push_back(a);
+    }
   }
 
   uint64_t seed_;
-  double noise_;
+  double noise_, tie_weight_, aspect_noise_;
   int comparisons_;
   RatingMethod rating_;
   std::vector<std::string> aspects_;
@@ -184,6 +207,14 @@ class HumanFeedback : public FeedbackProvider {
 };
 
 }  // namespace
+
+Outcome simulated_outcome(double fa, double fb, double noise, double nu, Rng& rng) {
+  double d = (fa - fb) / noise;  // in differences, so that large fitness values cannot overflow
+  double a = 1.0 / (1.0 + std::exp(-d) + nu * std::exp(-d / 2));
+  double b = 1.0 / (1.0 + std::exp(d) + nu * std::exp(d / 2));
+  double u = rng.uniform();
+  return u < a ? Outcome::LeftWins : u < a + b ? Outcome::RightWins : Outcome::Tie;
+}
 
 std::unique_ptr<FeedbackProvider> make_feedback(const RunConfig& c, const std::string& run_dir) {
   const envs::EnvEntry* env = envs::find_env(c.run.env);

@@ -19,6 +19,8 @@
 #include <memory>
 #include <string>
 
+#include "evolution/algorithm/sampling.h"
+#include "evolution/feedback/match.h"
 #include "evolution/run/config.h"
 #include "evolution/store/run_db.h"
 
@@ -36,5 +38,12 @@ class FeedbackProvider {
 };
 
 std::unique_ptr<FeedbackProvider> make_feedback(const RunConfig& config, const std::string& run_dir);
+
+// One simulated comparison's outcome: Davidson's extension of
+// Bradley-Terry, with strengths exp(f / noise) and tie weight nu,
+//   P(a wins) = pi_a / (pi_a + pi_b + nu sqrt(pi_a pi_b)),
+//   P(tie)    = nu sqrt(pi_a pi_b) / (the same),
+// so equal strengths tie with probability nu / (2 + nu) (0.2 for 0.5).
+Outcome simulated_outcome(double fitness_a, double fitness_b, double noise, double tie_weight, Rng& rng);
 
 }  // namespace rv::evo

@@ -148,6 +148,8 @@ std::vector<KeySpec> feedback_keys() {
                 {{"auto", FeedbackMode::Auto}, {"simulated", FeedbackMode::Simulated}, {"human", FeedbackMode::Human}},
                 "where fitness and feedback come from"),
       number<C>(FIELD(feedback.noise), 1e-9, 1e9, "simulated: Bradley-Terry scale on the automatic fitness"),
+      number<C>(FIELD(feedback.tie_weight), 0, 100, "simulated: Davidson's tie parameter (0: no ties)"),
+      number<C>(FIELD(feedback.aspect_noise), 1e-6, 1e6, "simulated: logistic scale of an aspect tick around 0.5"),
       integer<C>(FIELD(feedback.comparisons), 1, 1000, "judgements per new individual"),
       choice<C>(FIELD(feedback.rating), {{"elo", RatingMethod::Elo}, {"bradley-terry", RatingMethod::BradleyTerry}},
                 "simulated and human: how judgements become fitness"),

@@ -8,7 +8,14 @@
 // the JIT (component statistics and non-finite counts as a trainer would
 // record them), and scores it by how well its reward ranks those states like
 // the task's own per-step quality: fitness = (1 + Pearson correlation) / 2.
-// The score is a pure function of the program, so runs are deterministic.
+// Each of the task's aspects (envs/<task>/aspects.rv) is scored by how much
+// more the reward follows that aspect's per-step measure than it follows the
+// aspects on average (the aspects correlate with each other across these
+// episodes, a good driver being good at all of them): 0.5 + 2 (rho_k -
+// mean rho), clipped to [0, 1]. So a program that rewards smooth steering is
+// "seen" to steer smoothly by the simulated judges, and one that ignores it
+// is not. The scores are pure functions of the program, so runs are
+// deterministic.
 //
 // A comment `# fake-trainer: MODE` in the program makes it misbehave:
 // crash (abort), hang (sleep until killed), garbage (write a broken
@@ -17,6 +24,8 @@
 // train-1, succeed after). REVOLVEC_FAKE_SLEEP_MS=N sleeps N ms first.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -121,12 +130,34 @@ std::string directive(const std::string& text) {
 // signal per step, pooled, and per episode the fitness, return and length.
 struct Evaluation {
   std::vector<double> rewards, quality;
+  std::vector<std::vector<double>> aspects;  // per aspect measure, pooled like `rewards`
   json fitness = json::array(), returns = json::array(), lengths = json::array();
 };
 
-Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval) {
+// The task's aspects program and where each aspect's component is among its outputs.
+struct Aspects {
+  rv::CompiledReward program;
+  std::vector<std::size_t> index;
+  std::vector<double> out;
+};
+
+Aspects compile_aspects(const std::string& env) {
+  const rv::envs::EnvEntry& e = *rv::envs::find_env(env);
+  rv::FrontendResult r = rv::check_text("aspects.rv", std::string(e.aspects_program), rv::envs::builtin_schemas());
+  if (!r.ok()) throw std::logic_error("the aspects program of " + env + " does not check");
+  Aspects a{rv::compile_reward(*r.checked, {rv::OptLevel::O0, false}), {}, {}};
+  const std::vector<std::string>& names = a.program.output_names();
+  for (const rv::envs::AspectMeasure& m : e.aspect_measures) {
+    a.index.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), m.component) - names.begin()));
+  }
+  a.out.resize(names.size());
+  return a;
+}
+
+Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval, Aspects& aspects) {
   std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(a.env);
   Evaluation out;
+  out.aspects.resize(aspects.index.size());
   const char* policies[] = {"scripted", "random", "scripted", "zero"};
   for (int e = 0; e < 4; ++e) {
     std::string kind = policies[e];
@@ -144,6 +175,8 @@ Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval) {
       ret += rw;
       er.push_back(rw);
       eq.push_back(step_quality(*env));
+      aspects.program.evaluate(env->variables().data(), aspects.out.data());
+      for (std::size_t k = 0; k < aspects.index.size(); ++k) out.aspects[k].push_back(aspects.out[aspects.index[k]]);
     }
     eval.end_episode();
     if (e == 0) rv::envs::save_trajectory(t, (fs::path(a.out) / "eval_0.traj").string());
@@ -182,9 +215,18 @@ int run(const Args& a) {
   if (r.checked->env != a.env) return fail(a, "the program is for " + r.checked->env, 1);
   rv::CompiledReward reward = rv::compile_reward(*r.checked, {rv::OptLevel::O0, false});
   rv::RewardEvaluator eval(reward, {}, 1);
-  Evaluation ev = evaluate(a, eval);
+  Aspects aspects = compile_aspects(a.env);
+  Evaluation ev = evaluate(a, eval, aspects);
   eval.stats().checkpoint();
   double fit = 0.5 * (1 + pearson(ev.rewards, ev.quality));
+  json aspect_scores = json::object();
+  const std::vector<rv::envs::AspectMeasure>& measures = rv::envs::find_env(a.env)->aspect_measures;
+  std::vector<double> rho;
+  for (const std::vector<double>& series : ev.aspects) rho.push_back(pearson(ev.rewards, series));
+  double mean_rho = rho.empty() ? 0 : std::accumulate(rho.begin(), rho.end(), 0.0) / static_cast<double>(rho.size());
+  for (std::size_t k = 0; k < measures.size(); ++k) {
+    aspect_scores[measures[k].label] = std::clamp(0.5 + 2 * (rho[k] - mean_rho), 0.0, 1.0);
+  }
   write(fs::path(a.out) / "policy.pt", "fake policy\n");
   write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
   json result{{"status", "ok"}, {"env", a.env}, {"steps", a.steps}, {"seed", a.seed},
@@ -193,7 +235,8 @@ int run(const Args& a) {
               {"component_stats", json::parse(eval.stats().to_json())},
               {"nonfinite", {{"replacements", eval.nonfinite_replacements()}}},
               {"steps_per_second", 1000.0}, {"wall_seconds", 0.1},
-              {"trajectories", {"eval_0.traj"}}, {"policy", "policy.pt"}, {"curve", "curve.csv"}};
+              {"trajectories", {"eval_0.traj"}}, {"policy", "policy.pt"}, {"curve", "curve.csv"},
+              {"aspects", aspect_scores}};
   write(fs::path(a.out) / "result.json", result.dump(2));
   return 0;
 }

@@ -40,6 +40,14 @@ TEST_CASE("a short run writes its result, curve, policy and trajectories") {
   CHECK(r["evaluation"]["episodes"] == 2);
   CHECK(r["fitness"].get<double>() >= 0.0);
   CHECK(r["component_stats"]["outputs"].contains("upright"));
+  // what simulated judges see of each aspect, measured on the evaluation episodes
+  REQUIRE(r["aspects"].size() == 3);
+  for (const char* a : {"keeps the pole upright", "keeps the cart near the middle", "gentle, smooth pushes"}) {
+    CAPTURE(a);
+    REQUIRE(r["aspects"].contains(a));
+    CHECK(r["aspects"][a].get<double>() >= 0.0);
+    CHECK(r["aspects"][a].get<double>() <= 1.0);
+  }
   CHECK(fs::exists(out / "policy.pt"));
   CHECK(fs::exists(out / "eval_0.traj"));
   CHECK_FALSE(fs::exists(out / "checkpoint"));  // removed once the run finished
