@@ -7,9 +7,7 @@ namespace {
 using namespace rv::config;
 using C = TrainConfig;
 
-// A key's name and its field, written once: FIELD(sac.tau) is the key
-// "sac.tau" and the field c.sac.tau.
-#define FIELD(path) #path, [](auto& c) -> auto& { return c.path; }
+#define FIELD RV_CONFIG_FIELD
 
 constexpr int64_t kBig = INT64_MAX;
 

@@ -148,6 +148,10 @@ std::vector<std::string> Table<Root>::names() const {
   return out;
 }
 
+// A key's name and its field, written once: RV_CONFIG_FIELD(llm.model) is
+// the key "llm.model" and the field c.llm.model, for the builders below.
+#define RV_CONFIG_FIELD(path) #path, [](auto& c) -> auto& { return c.path; }
+
 // The type of the field a `field` accessor reaches.
 template <class Root, class F>
 using FieldT = std::decay_t<std::invoke_result_t<F, Root&>>;

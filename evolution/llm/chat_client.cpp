@@ -33,6 +33,10 @@ size_t read_header(char* data, size_t size, size_t n, void* out) {
   return size * n;
 }
 
+int abort_when_interrupted(void* flag, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+  return flag && static_cast<const std::atomic<bool>*>(flag)->load() ? 1 : 0;
+}
+
 void global_init() {
   static std::once_flag once;
   std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
@@ -153,6 +157,11 @@ ChatAttempt ChatClient::attempt_once(const std::string& body, double& retry_afte
   curl_easy_setopt(curl, CURLOPT_WRITEDATA, &a.response);
   curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, read_header);
   curl_easy_setopt(curl, CURLOPT_HEADERDATA, &retry_after);
+  if (interrupt_) {
+    curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
+    curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, abort_when_interrupted);
+    curl_easy_setopt(curl, CURLOPT_XFERINFODATA, const_cast<std::atomic<bool>*>(interrupt_));
+  }
   auto start = std::chrono::steady_clock::now();
   CURLcode rc = curl_easy_perform(curl);
   a.latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -198,6 +207,11 @@ ChatReply ChatClient::complete(const std::vector<ChatMessage>& messages, int64_t
       reply.error = "the endpoint failed for good: " + f->message;
       return reply;
     }
+    if (interrupt_ && *interrupt_) {
+      reply.failure = ChatFailure::Stopped;
+      reply.error = "interrupted";
+      return reply;
+    }
     if (std::optional<std::string> why = hooks.reserve ? hooks.reserve(prompt, max_tokens) : std::nullopt) {
       reply.failure = ChatFailure::Budget;
       reply.error = *why;
@@ -219,6 +233,10 @@ ChatReply ChatClient::complete(const std::vector<ChatMessage>& messages, int64_t
       return reply;
     }
     reply.error = a.error;
+    if (interrupt_ && *interrupt_) {
+      reply.failure = ChatFailure::Stopped;
+      return reply;
+    }
     if (again) {
       ++adaptations;
       if (!a.adaptation.empty() && on_adapt) on_adapt(a.adaptation, shape());

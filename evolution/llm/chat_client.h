@@ -24,6 +24,7 @@
 // later request returns at once.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <ctime>
 #include <functional>
@@ -91,6 +92,9 @@ class ChatClient {
   ChatReply complete(const std::vector<ChatMessage>& messages, int64_t max_tokens, const AttemptHooks& hooks);
 
   std::optional<EndpointFailure> fatal() const;
+  // When set, a request in flight is abandoned as soon as `*flag` turns
+  // true (Ctrl-C should not wait for a slow model's reply).
+  void set_interrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
   RequestShape shape() const;
   void set_shape(RequestShape shape);
   const std::string& url() const { return url_; }
@@ -107,6 +111,7 @@ class ChatClient {
 
   LlmSection o_;
   std::string key_, url_;
+  const std::atomic<bool>* interrupt_ = nullptr;
   mutable std::mutex mutex_;  // guards what follows
   RequestShape shape_;
   std::optional<EndpointFailure> fatal_;

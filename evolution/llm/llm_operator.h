@@ -35,6 +35,7 @@ class LlmOperator : public Operator {
   std::string name() const override { return "llm"; }
   Proposal propose(const OperatorRequest& request) override;
   int concurrency() const override { return c_.llm.concurrency; }
+  void set_interrupt(const std::atomic<bool>* flag) override { client_.set_interrupt(flag); }
 
  private:
   void failed_request(Proposal& p, const ChatReply& reply) const;

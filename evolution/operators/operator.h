@@ -14,6 +14,7 @@
 // model of their own treat it as a mutation of the best.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -68,6 +69,9 @@ class Operator {
   // How many proposals may run at once (propose is then called from that
   // many threads).
   virtual int concurrency() const { return 1; }
+  // The loop's stop flag (Ctrl-C): an operator that waits on something
+  // slow gives up when it turns true.
+  virtual void set_interrupt(const std::atomic<bool>* /*flag*/) {}
 };
 
 }  // namespace rv::evo

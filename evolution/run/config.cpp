@@ -34,9 +34,7 @@ namespace {
 using namespace rv::config;
 using C = RunConfig;
 
-// A key's name and its field, written once: FIELD(run.seed) is the key
-// "run.seed" and the field c.run.seed.
-#define FIELD(path) #path, [](auto& c) -> auto& { return c.path; }
+#define FIELD RV_CONFIG_FIELD
 
 const double kInf = HUGE_VAL;
 

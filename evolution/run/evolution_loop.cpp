@@ -42,7 +42,9 @@ uint64_t training_seed(uint64_t run_seed, int generation, int slot) {
 EvolutionLoop::EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Operator& op,
                              Executor& executor, FeedbackProvider& feedback, LoopHooks hooks)
     : c_(config), dir_(dir), db_(db), op_(op), exec_(executor), feedback_(feedback),
-      hooks_(std::move(hooks)) {}
+      hooks_(std::move(hooks)) {
+  op_.set_interrupt(hooks_.stop);
+}
 
 LoopEnd EvolutionLoop::run() {
   recover();
@@ -193,6 +195,7 @@ bool EvolutionLoop::fill_slot(int g, int slot, int first_attempt, ProgramIndex& 
     OperatorRequest r = request_for(g, slot, a, island);
     r.known = &known;
     Proposal p = op_.propose(r);
+    if (stopping() && !p.ok) return false;  // an interrupted request is not the program's fault: nothing recorded
     if (!p.ok && (p.budget_exhausted || p.endpoint_failed)) {
       std::lock_guard lock(report_mutex_);
       if (!halt_reason_) {

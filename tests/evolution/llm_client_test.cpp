@@ -13,6 +13,7 @@
 #include "evolution/llm/request_shape.h"
 #include "evolution/llm/server_error.h"
 #include "fake_llm_server.h"
+#include "support.h"
 
 using namespace rv::evo;
 using namespace rv::evo::test;
@@ -21,14 +22,9 @@ using nlohmann::json;
 namespace {
 
 LlmSection fast_llm(const std::string& url, const std::string& model = "fake") {
-  LlmSection l;
-  l.base_url = url;
+  LlmSection l = fake_llm(url);
   l.model = model;
-  l.api_key_env = "";
   l.timeout_seconds = 2;
-  l.retries = 3;
-  l.backoff_seconds = 0.01;
-  l.backoff_max_seconds = 0.05;
   return l;
 }
 

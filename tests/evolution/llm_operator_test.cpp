@@ -34,18 +34,6 @@ const char* kTypeError =
     "```rv\nreward r for pendulum(pole_angle: float) {\n    component upright = -abs(pole_angle) + true\n}\n```";
 const char* kNoBlock = "I would reward the pole for staying upright, for example with exp(-|angle|).";
 
-LlmSection fast_llm(const std::string& url) {
-  LlmSection l;
-  l.base_url = url;
-  l.model = "fake";
-  l.api_key_env = "";
-  l.timeout_seconds = 2;
-  l.retries = 3;
-  l.backoff_seconds = 0.01;
-  l.backoff_max_seconds = 0.05;
-  return l;
-}
-
 struct OperatorFixture {
   std::string dir = temp_dir("llm_operator");
   RunConfig config;
@@ -53,7 +41,7 @@ struct OperatorFixture {
   explicit OperatorFixture(const std::string& url) {
     config.run.env = "pendulum";
     config.op = OperatorKind::Llm;
-    config.llm = fast_llm(url);
+    config.llm = fake_llm(url);
   }
 };
 

@@ -11,7 +11,10 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <atomic>
+#include <chrono>
 #include <ctime>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -127,6 +130,10 @@ Run evolve_cli(const std::string& name, const std::string& config, const std::ve
   r.adaptations = db.meta("llm_adaptations");
   return r;
 }
+
+std::string temp_dir_path(const std::string& name) { return (fs::path(TEST_TMP_DIR) / name).string(); }
+
+std::vector<Individual> individuals_of(const std::string& dir) { return RunDb::open(RunDir(dir).db_path()).all(); }
 
 bool has_event(const Run& r, const std::string& prefix) {
   for (const std::string& e : r.events) {
@@ -364,4 +371,23 @@ TEST_CASE("llm ping: each recorded server shape is reported, and a wrong key say
   CommandOutput no_model = run_command({revolvec_binary(), "llm", "ping"});
   CHECK(no_model.exit_code == 2);
   CHECK(no_model.output.find("llm.model is not set") != std::string::npos);
+}
+
+TEST_CASE("llm run: Ctrl-C abandons a request in flight instead of waiting for a slow model") {
+  FakeLlmServer server({never(8000), never(8000)});
+  RunConfig c = fake_llm_run_config(server.base_url(), "pendulum", 1, 2);
+  c.llm.timeout_seconds = 30;
+  c.llm.concurrency = 2;
+  std::atomic<bool> stop{false};
+  std::thread press([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = true;
+  });
+  auto start = std::chrono::steady_clock::now();
+  LoopEnd end = evolve(c, temp_dir("llm_interrupt"), &stop);
+  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  press.join();
+  CHECK(end == LoopEnd::Stopped);
+  CHECK(took < 3.0);
+  CHECK(individuals_of(temp_dir_path("llm_interrupt")).empty());
 }

@@ -88,12 +88,7 @@ TEST_CASE("run: crashes, hangs, garbage, NaN and missing results fail their indi
                         http_error(429), reply(program("garbage", "d")),
                         reply(program("hang", "e")), reply(program("nan", "f")),
                         reply(program("noresult", "g")), reply(program("flaky", "h"))});
-  RunConfig c = fake_run_config("pendulum", 2, 5);
-  c.op = OperatorKind::Llm;
-  c.llm.base_url = server.base_url();
-  c.llm.api_key_env = "";
-  c.llm.backoff_seconds = 0.01;
-  c.llm.timeout_seconds = 5;
+  RunConfig c = fake_llm_run_config(server.base_url(), "pendulum", 2, 5);
   c.llm.fail_fast_after = 1000;  // when the script runs out the fake answers 500 to everything: not the point here
   c.training.timeout_seconds = 1.5;
   c.training.retries = 1;

@@ -56,14 +56,9 @@ ScriptStep remark_reader(const std::string& body, int& inits) {
 }
 
 RunConfig simulated_llm_config(const std::string& url, int generations, int comparisons) {
-  RunConfig c = fake_run_config("loop", generations, 2);
+  RunConfig c = fake_llm_run_config(url, "loop", generations, 2);
   c.run.islands = 1;
   c.run.strategy = Strategy::MutationOnly;
-  c.op = OperatorKind::Llm;
-  c.llm.base_url = url;
-  c.llm.model = "fake";
-  c.llm.api_key_env = "";
-  c.llm.timeout_seconds = 5;
   c.feedback.mode = FeedbackMode::Simulated;
   c.feedback.comparisons = comparisons;
   return c;

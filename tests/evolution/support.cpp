@@ -71,6 +71,25 @@ RunConfig fake_run_config(const std::string& env, int generations, int individua
   return c;
 }
 
+LlmSection fake_llm(const std::string& url) {
+  LlmSection l;
+  l.base_url = url;
+  l.model = "fake";
+  l.api_key_env = "";
+  l.timeout_seconds = 5;
+  l.retries = 3;
+  l.backoff_seconds = 0.01;
+  l.backoff_max_seconds = 0.05;
+  return l;
+}
+
+RunConfig fake_llm_run_config(const std::string& url, const std::string& env, int generations, int individuals) {
+  RunConfig c = fake_run_config(env, generations, individuals);
+  c.op = OperatorKind::Llm;
+  c.llm = fake_llm(url);
+  return c;
+}
+
 LoopEnd evolve(const RunConfig& c, const std::string& dir_path, const std::atomic<bool>* stop) {
   RunDir dir(dir_path);
   fs::create_directories(dir.root());

@@ -16,6 +16,11 @@ std::string temp_dir(const std::string& name);
 
 // A small run on `env` whose trainings are the fake trainer's.
 RunConfig fake_run_config(const std::string& env = "loop", int generations = 3, int individuals = 4);
+// An LLM endpoint at `url` (a fake server) with short timeouts and
+// backoffs, no key, model "fake".
+LlmSection fake_llm(const std::string& url);
+// fake_run_config with the LLM operator against `url`.
+RunConfig fake_llm_run_config(const std::string& url, const std::string& env, int generations, int individuals);
 std::vector<std::string> fake_trainer_command();
 
 // Creates the run in `dir` and evolves it to the end; returns how it ended.

@@ -62,12 +62,7 @@ bool judge_one(httplib::Client& c, const std::string& token, int& judged) {
 // Two generations of three, LLM operator against `llm`, human feedback
 // with two comparisons per individual.
 RunConfig human_config(const FakeLlmServer& llm) {
-  RunConfig c = fake_run_config("pendulum", 2, 3);
-  c.op = OperatorKind::Llm;
-  c.llm.base_url = llm.base_url();
-  c.llm.model = "fake";
-  c.llm.api_key_env = "";
-  c.llm.timeout_seconds = 5;
+  RunConfig c = fake_llm_run_config(llm.base_url(), "pendulum", 2, 3);
   c.feedback.mode = FeedbackMode::Human;
   c.feedback.comparisons = 2;
   return c;
