@@ -93,8 +93,8 @@ std::pair<double, double> acting_us(rv::rl::Rng& rng) {
 }
 
 json train_once(const std::string& env, uint64_t steps, const std::vector<std::string>& settings) {
-  std::string text(rv::envs::find_env(env)->expert_program);
-  rv::FrontendResult r = rv::check_text(env + "/expert.rv", text, rv::envs::builtin_schemas());
+  std::shared_ptr<const rv::envs::Task> task = rv::envs::load_task(env);
+  rv::FrontendResult r = rv::check_text(env + "/expert.rv", task->expert_program(), task->schemas());
   rv::rl::TrainConfig c;
   c.steps = steps;
   c.eval_episodes = 1;
@@ -103,7 +103,7 @@ json train_once(const std::string& env, uint64_t steps, const std::vector<std::s
   for (const std::string& s : settings) rv::rl::set_config_value(c, s);
   std::string out = (std::filesystem::temp_directory_path() / ("bench_rl_" + env)).string();
   std::filesystem::remove_all(out);
-  rv::rl::TrainOutcome o = rv::rl::train(*r.checked, text, c, out);
+  rv::rl::TrainOutcome o = rv::rl::train(*r.checked, task->expert_program(), c, out);
   if (!o.ok) throw std::runtime_error(o.error);
   std::ifstream in(out + "/result.json");
   return json::parse(in);

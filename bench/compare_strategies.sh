@@ -40,7 +40,7 @@ for env in $envs; do
         "$revolvec" evolve --resume "$run" --plain --interval 60 >"$run.log" 2>&1 || true
       else
         "$revolvec" evolve "$preset" --run-dir "$run" --plain --interval 60 \
-          --set run.env="$env" --set run.seed="$seed" --set run.strategy="$strategy" \
+          --set run.task="$env" --set run.seed="$seed" --set run.strategy="$strategy" \
           --set "training.command=$command" "${extra[@]}" >"$run.log" 2>&1 ||
           { echo "compare: $env $strategy seed $seed failed, see $run.log" >&2; exit 1; }
       fi

@@ -1,6 +1,6 @@
 # The `revolvec` binary: one executable, one subcommand per task.
 add_executable(revolvec main.cpp cmd_check.cpp cmd_fmt.cpp cmd_diff.cpp cmd_info.cpp cmd_eval.cpp
-  cmd_render.cpp cmd_train.cpp cmd_evolve.cpp cmd_runs.cpp cmd_llm.cpp cmd_feedback.cpp)
+  cmd_render.cpp cmd_train.cpp cmd_evolve.cpp cmd_runs.cpp cmd_llm.cpp cmd_feedback.cpp cmd_task.cpp)
 target_include_directories(revolvec PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(revolvec PRIVATE rv_compiler rv_envs rv_runtime rv_environments rv_render rv_trainer rv_evolution rv_feedback_server
   nlohmann_json::nlohmann_json CLI11::CLI11)

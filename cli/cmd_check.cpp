@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
+#include "envs/registry.h"
 #include "envs/schemas.h"
 
 namespace rv::cli {
@@ -58,6 +59,13 @@ std::string summary(const FrontendResult& r, const std::string& file) {
 
 }  // namespace
 
+const SchemaLibrary& task_schemas(const std::optional<std::string>& task, std::optional<std::string>& env_override) {
+  if (!task) return envs::builtin_schemas();
+  std::shared_ptr<const envs::Task> t = envs::load_task(*task);  // cached: the reference stays valid
+  env_override = t->name();
+  return t->schemas();
+}
+
 int run_check(const CheckArgs& args) {
   bool color = use_color(args.color, true);
   std::optional<Schema> override_schema;
@@ -68,6 +76,13 @@ int run_check(const CheckArgs& args) {
   FrontendOptions options;
   options.env_override = args.env;
   options.schema_override = override_schema ? &*override_schema : nullptr;
+  const SchemaLibrary* schemas = nullptr;
+  try {
+    schemas = &task_schemas(args.task, options.env_override);
+  } catch (const envs::TaskError& e) {
+    std::cerr << e.what();
+    return 2;
+  }
   if (!args.dump.empty()) {
     options.dump = [&](Stage stage, const std::string& text) {
       for (const std::string& d : args.dump) {
@@ -77,7 +92,7 @@ int run_check(const CheckArgs& args) {
   }
   int status = 0;
   for (const std::string& file : args.files) {
-    FrontendResult r = check_file(file, envs::builtin_schemas(), options);
+    FrontendResult r = check_file(file, *schemas, options);
     std::vector<Diagnostic> diags = r.diags.sorted();
     const SourceFile* source = r.source ? &*r.source : nullptr;
     if (args.format == "json") {

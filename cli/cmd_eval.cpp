@@ -14,6 +14,7 @@
 #include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
 #include "compiler/support/text.h"
+#include "envs/registry.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
 #include "runtime/jit/compiled_reward.h"
@@ -130,7 +131,14 @@ std::optional<int> check_for_eval(const std::string& file, const EvalArgs& args,
     }
     options.schema_override = &*override_schema;
   }
-  r = check_file(file, envs::builtin_schemas(), options);
+  const SchemaLibrary* schemas = nullptr;
+  try {
+    schemas = &task_schemas(args.task, options.env_override);
+  } catch (const envs::TaskError& e) {
+    std::cerr << e.what();
+    return 2;
+  }
+  r = check_file(file, *schemas, options);
   if (r.ok()) return std::nullopt;
   std::cerr << render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, file,
                            {use_color(args.color, true)});
@@ -144,8 +152,9 @@ int run_eval(const EvalArgs& args) {
   FrontendResult r;
   if (std::optional<int> code = check_for_eval(args.file, args, override_schema, r)) return *code;
   const checked::Program& program = *r.checked;
+  std::optional<std::string> task_env;
   const Schema* schema = override_schema ? &*override_schema
-                                         : envs::builtin_schemas().find(args.env.value_or(program.env));
+                                         : task_schemas(args.task, task_env).find(task_env.value_or(args.env.value_or(program.env)));
   try {
     std::vector<nlohmann::json> inputs = read_inputs(args.input);
     std::optional<CompiledReward> jit;

@@ -46,8 +46,10 @@ std::string self_path() {
 // What must hold before a run directory is created: a known environment and,
 // for the LLM operator, its key.
 void validate(const RunConfig& c) {
-  if (!envs::find_env(c.run.env)) {
-    throw ConfigError(fmt::format("run.env `{}` is not an environment ({})", c.run.env, envs::env_names()));
+  try {
+    envs::load_task(c.run.task);
+  } catch (const envs::TaskError& e) {
+    throw ConfigError(fmt::format("run.task: {}", e.what()));
   }
   if (c.op != OperatorKind::Llm) return;
   if (c.llm.model.empty()) {
@@ -178,7 +180,7 @@ int run_evolve(const EvolveArgs& args) {
     LiveView view(stdout, !args.plain && isatty(STDOUT_FILENO), args.interval);
     LoopHooks hooks{self_path(), [&](const Progress& p) { view.update(p); }, &g_stop};
     fmt::print("evolve: run {} ({} on {}, {} operator, {} feedback, {} generations of {})\n", dir->root(),
-               strategy_name(c.run.strategy), c.run.env, operator_name(c.op), feedback_name(c.feedback.mode),
+               strategy_name(c.run.strategy), c.run.task, operator_name(c.op), feedback_name(c.feedback.mode),
                c.run.generations, c.run.individuals);
     if (c.run.strategy == Strategy::Eureka && c.op == OperatorKind::Offline) {
       fmt::print("evolve: eureka with the offline operator mutates the best program (greedy); Eureka's whole-program "

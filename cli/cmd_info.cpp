@@ -1,4 +1,5 @@
-// Reference commands: `explain CODE`, `envs [show NAME]`, `builtins`.
+// Reference commands: `explain CODE`, `tasks [DIR...]` and `tasks show
+// NAME|DIR` (also spelled `envs`), `builtins`.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -7,7 +8,6 @@
 #include "compiler/builtins/builtins.h"
 #include "compiler/diagnostics/codes.h"
 #include "envs/registry.h"
-#include "envs/schemas.h"
 
 namespace rv::cli {
 
@@ -33,18 +33,21 @@ int run_explain(const std::optional<std::string>& code) {
   return 0;
 }
 
-int run_envs_list() {
-  for (const envs::EnvEntry& e : envs::env_registry()) {
-    const Schema* s = envs::builtin_schemas().find(e.name);
-    std::unique_ptr<envs::Env> env = e.make();
-    std::cout << fmt::format("{:10} {:38} {:18} obs {:3}  {} variables{}\n", e.name, s->title,
-                             env->action_space().describe(), env->observation_size(),
-                             s->variables.size(), e.small ? "  (small)" : "");
-  }
-  return 0;
-}
-
 namespace {
+
+std::string list_line(const envs::Task& t) {
+  const Schema& s = *t.spec().schema;
+  std::string space = "-", obs = "-";
+  if (t.simulated()) {
+    std::unique_ptr<envs::Env> env = t.make_env();
+    space = env->action_space().describe();
+    obs = std::to_string(env->observation_size());
+  }
+  std::string kind = t.spec().simulator.kind == "builtin" ? "" : " (" + t.spec().simulator.kind + ")";
+  std::string variant = t.spec().task.variant_of.empty() ? "" : " (variant of " + t.spec().task.variant_of + ")";
+  return fmt::format("{:10} {:38} {:18} obs {:>3}  {} variables{}{}{}\n", t.name(), t.info().title, space, obs,
+                     s.variables.size(), t.small() ? "  (small)" : "", variant, kind);
+}
 
 void print_schema_variables(const Schema& s) {
   std::cout << fmt::format("variables ({} f64 slots):\n", s.slot_count);
@@ -62,30 +65,52 @@ void print_schema_variables(const Schema& s) {
   }
 }
 
+void print_episode(const envs::Task& t) {
+  const envs::TaskInfo& info = t.info();
+  if (t.simulated()) {
+    std::unique_ptr<envs::Env> env = t.make_env();
+    std::cout << fmt::format("action space:      {}\n  {}\n", env->action_space().describe(), info.actions);
+    std::cout << fmt::format("observation space: Box({} values)\n  {}\n", env->observation_size(), info.observation);
+    std::cout << fmt::format("episode:           at most {} steps of {} s\n", info.max_episode_steps,
+                             env->step_seconds());
+  } else {
+    std::cout << fmt::format("simulator:         none in revolvec (an external trainer: training.command)\n");
+    std::cout << fmt::format("actions:           {}\nobservation:       {}\n", info.actions, info.observation);
+    std::cout << fmt::format("episode:           at most {} steps\n", info.max_episode_steps);
+  }
+}
+
 }  // namespace
 
-int run_envs_show(const std::string& name) {
-  const Schema* s = envs::builtin_schemas().find(name);
-  const envs::EnvEntry* e = envs::find_env(name);
-  if (!s || !e) {
-    std::cerr << "revolvec envs show: unknown environment `" << name << "` (known: "
-              << envs::env_names() << ")\n";
+int run_tasks_list(const std::vector<std::string>& folders) {
+  try {
+    for (const auto& t : envs::builtin_tasks()) std::cout << list_line(*t);
+    for (const std::string& f : folders) std::cout << list_line(*envs::load_task(f));
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "revolvec tasks: " << e.what() << "\n";
     return 2;
   }
-  std::unique_ptr<envs::Env> env = e->make();
-  const envs::TaskInfo& t = e->task;
-  std::cout << fmt::format("{}: {}\n\n{}\n\n", s->name, s->title, s->description);
-  std::cout << fmt::format("action space:      {}\n  {}\n", env->action_space().describe(), t.actions);
-  std::cout << fmt::format("observation space: Box({} values)\n  {}\n", env->observation_size(),
-                           t.observation);
-  std::cout << fmt::format("episode:           at most {} steps of {} s\n", t.max_episode_steps,
-                           env->step_seconds());
-  std::cout << fmt::format("fitness:           {}\n", t.fitness);
+}
+
+int run_tasks_show(const std::string& name_or_dir) {
+  std::shared_ptr<const envs::Task> t;
+  try {
+    t = envs::load_task(name_or_dir);
+  } catch (const envs::TaskError& e) {
+    std::cerr << "revolvec tasks show: " << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");
+    return 2;
+  }
+  const envs::TaskInfo& info = t->info();
+  std::cout << fmt::format("{}: {}{}\n\n{}\n\n", t->name(), info.title,
+                           t->builtin() ? "" : fmt::format(" ({})", t->spec().folder), info.description);
+  print_episode(*t);
+  std::cout << fmt::format("fitness:           {}\n", info.fitness);
   std::string aspects;
-  for (const std::string& a : t.aspects) aspects += (aspects.empty() ? "" : ", ") + a;
-  std::cout << fmt::format("judged on:         {}\n\n", aspects);
-  print_schema_variables(*s);
-  std::cout << fmt::format("\nexpert reward (envs/{}/expert.rv):\n{}", name, e->expert_program);
+  for (const std::string& a : info.aspects) aspects += (aspects.empty() ? "" : ", ") + a;
+  std::cout << fmt::format("judged on:         {}\n\n", aspects.empty() ? "(no aspects declared)" : aspects);
+  print_schema_variables(*t->spec().schema);
+  std::cout << fmt::format("\nexpert reward ({}/expert.rv):\n{}", t->spec().shown, t->expert_program());
   return 0;
 }
 

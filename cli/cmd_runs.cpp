@@ -137,7 +137,7 @@ int show(RunDb& db, const std::string& run, bool as_json) {
   }
   RunConfig c = parse_config(db.meta("config"), run + "/config.toml");
   fmt::print("run {}: {} on {}, {} operator, {} feedback, N={} K={} I={} p_m={}\n", run, strategy_name(c.run.strategy),
-             c.run.env, operator_name(c.op), feedback_name(c.feedback.mode), c.run.generations,
+             c.run.task, operator_name(c.op), feedback_name(c.feedback.mode), c.run.generations,
              c.run.individuals, c.run.islands, c.run.mutation_probability);
   Statement g = db.db().prepare("SELECT generation, phase, best, mean, trained, failed FROM generations ORDER BY generation");
   fmt::print("\n{:>10}  {:<10} {:>9} {:>9} {:>7} {:>6}\n", "generation", "phase", "best", "mean", "trained", "failed");
@@ -201,7 +201,7 @@ int list_runs(const std::string& root) {
       Statement s = db.db().prepare("SELECT COUNT(*) FROM generations WHERE phase = 'done'");
       s.step();
       std::optional<Individual> b = best_of(db);
-      fmt::print("{:<32} {:<9} {:<15} {:>5} of {:<3} {:>9}\n", e.path().filename().string(), c.run.env,
+      fmt::print("{:<32} {:<9} {:<15} {:>5} of {:<3} {:>9}\n", e.path().filename().string(), c.run.task,
                  strategy_name(c.run.strategy), s.integer(0), c.run.generations, b ? fit(b->fitness) : "-");
     } catch (const std::exception& ex) {
       fmt::print("{:<32} (unreadable: {})\n", e.path().filename().string(), ex.what());

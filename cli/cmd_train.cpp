@@ -13,7 +13,7 @@
 #include "cli/commands.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
-#include "envs/schemas.h"
+#include "envs/registry.h"
 #include "rl/trainer.h"
 
 namespace rv::cli {
@@ -61,8 +61,15 @@ int run_train(const TrainArgs& args) {
   if (args.seed) config.seed = *args.seed;
   if (args.threads) config.threads = *args.threads;
   FrontendOptions options;
-  options.env_override = config.env.empty() ? std::nullopt : std::optional<std::string>(config.env);
-  FrontendResult r = check_file(args.file, envs::builtin_schemas(), options);
+  const SchemaLibrary* schemas = nullptr;
+  try {  // --task NAME|DIR (or --env): the program is checked against that task
+    schemas = &task_schemas(config.env.empty() ? std::nullopt : std::optional<std::string>(config.env),
+                            options.env_override);
+  } catch (const envs::TaskError& e) {
+    std::cerr << e.what();
+    return 2;
+  }
+  FrontendResult r = check_file(args.file, *schemas, options);
   if (!r.ok()) {
     std::cerr << render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, args.file,
                              {use_color(ColorMode::Auto, true)});

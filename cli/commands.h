@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstdint>
 #include <optional>
+
+#include "compiler/schema/schema.h"
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@ enum class ColorMode { Auto, Always, Never };
 struct CheckArgs {
   std::vector<std::string> files;
   std::optional<std::string> env;     // --env NAME
+  std::optional<std::string> task;    // --task NAME|DIR
   std::optional<std::string> schema;  // --schema FILE
   std::string format = "text";        // text | json
   ColorMode color = ColorMode::Auto;
@@ -50,7 +53,7 @@ struct EvalArgs {
   std::string nonfinite = "none";  // none | error | bound | zero
   double bound = 1e6;
   std::string emit = "llvm";     // compile: llvm | asm
-  std::optional<std::string> env, schema;
+  std::optional<std::string> env, schema, task;
   ColorMode color = ColorMode::Auto;
 };
 int run_eval(const EvalArgs& args);
@@ -68,12 +71,15 @@ int run_train(const TrainArgs& args);
 void print_train_keys();  // --help-config
 
 int run_explain(const std::optional<std::string>& code);
-int run_envs_list();
-int run_envs_show(const std::string& name);
+int run_tasks_list(const std::vector<std::string>& folders);
+int run_tasks_show(const std::string& name_or_dir);
+int run_task_new(const std::string& name, const std::optional<std::string>& mujoco, const std::string& dir);
+int run_task_check(const std::string& dir, bool color);
+void print_task_keys();
 int run_builtins(const std::string& format);
 
 struct RolloutArgs {
-  std::string env;
+  std::string env;                // a task's name or folder (positional or --task)
   std::string output;
   std::string policy = "random";  // random | zero | scripted
   uint64_t seed = 0;
@@ -84,10 +90,17 @@ int run_rollout(const RolloutArgs& args);
 struct RenderArgs {
   std::string trajectory;
   std::string output;  // .webm, .mp4 or .png
+  std::optional<std::string> task;  // --task DIR: where the trajectory's task folder is now
   int width = 320, height = 240;
 };
 int run_render(const RenderArgs& args);
 int run_replay(const std::string& path);
+
+// The schemas a command checks programs against: with --task NAME|DIR,
+// the built-in ones and the task's (and the task becomes the environment
+// override); else the built-in ones. Throws envs::TaskError for a task
+// folder with problems (its diagnostics rendered).
+const SchemaLibrary& task_schemas(const std::optional<std::string>& task, std::optional<std::string>& env_override);
 
 // True when output to `stream` (stdout or stderr) should be coloured.
 bool use_color(ColorMode mode, bool to_stderr);

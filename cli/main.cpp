@@ -32,6 +32,7 @@ Subcommand add_check(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check", "Parse and type-check reward programs");
   cmd->add_option("files", args->files, "Reward programs (.rv)")->required();
   cmd->add_option("--env", args->env, "Check against this environment instead of the one the program names");
+  cmd->add_option("--task", args->task, "Check against this task: a built-in's name or a task folder");
   cmd->add_option("--schema", args->schema, "Check against a schema file (TOML) of your own");
   cmd->add_option("--format", args->format, "Diagnostics as text or json")->check(CLI::IsMember({"text", "json"}));
   cmd->add_option("--dump", args->dump, "Print an intermediate form: tokens, syntax, checked (repeatable)")
@@ -88,6 +89,7 @@ Subcommand add_eval(CLI::App& app) {
       ->check(CLI::IsMember({"none", "error", "bound", "zero"}));
   cmd->add_option("--bound", args->bound, "The bound for --nonfinite bound");
   cmd->add_option("--env", args->env, "Use this environment's schema");
+  cmd->add_option("--task", args->task, "Use this task's schema: a built-in's name or a task folder");
   cmd->add_option("--schema", args->schema, "Use a schema file of your own");
   add_color_option(cmd, args->color);
   return {cmd, [args] { return rv::cli::run_eval(*args); }};
@@ -100,6 +102,7 @@ Subcommand add_compile(CLI::App& app) {
   cmd->add_option("--emit", args->emit, "llvm or asm")->check(CLI::IsMember({"llvm", "asm"}));
   cmd->add_option("--opt", args->opt, "O0 or O2")->check(CLI::IsMember({"O0", "O2"}));
   cmd->add_option("--env", args->env, "Use this environment's schema");
+  cmd->add_option("--task", args->task, "Use this task's schema: a built-in's name or a task folder");
   cmd->add_option("--schema", args->schema, "Use a schema file of your own");
   add_color_option(cmd, args->color);
   return {cmd, [args] { return rv::cli::run_compile(*args); }};
@@ -110,7 +113,7 @@ Subcommand add_train(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "Train a policy on a reward program (SAC or DQN)");
   cmd->add_option("file", args->file, "Reward program (.rv)")->required();
   cmd->add_option("--out", args->out, "Output directory (resumes from its checkpoint)")->required();
-  cmd->add_option("--env", args->env, "Environment (default: the one the program names)");
+  cmd->add_option("--task,--env", args->env, "The task: a built-in's name or a task folder (default: the program's)");
   cmd->add_option("--steps", args->steps, "Environment steps of training");
   cmd->add_option("--seed", args->seed, "Seed of everything random in the run");
   cmd->add_option("--threads", args->threads, "LibTorch threads");
@@ -124,20 +127,50 @@ Subcommand add_train(CLI::App& app) {
   return {cmd, [args] { return rv::cli::run_train(*args); }};
 }
 
-// The reference commands: explain, envs (show).
+// `tasks [DIR...]` and `tasks show NAME|DIR` (also spelled `envs`).
+Subcommand add_tasks(CLI::App& app, const std::string& name, bool alias) {
+  auto folders = std::make_shared<std::vector<std::string>>();
+  auto shown = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(name, alias ? "The same as `tasks`" : "List the tasks (built-in, and folders given)");
+  cmd->add_option("folders", *folders, "Task folders to list beside the built-in tasks");
+  CLI::App* show = cmd->add_subcommand("show", "Show one task: its text, actions, fitness, aspects and variables");
+  show->add_option("task", *shown, "A built-in task's name or a task folder")->required();
+  return {cmd, [show, shown, folders] {
+            return show->parsed() ? rv::cli::run_tasks_show(*shown) : rv::cli::run_tasks_list(*folders);
+          }};
+}
+
+// `task new NAME [--mujoco MODEL.xml]` and `task check DIR`.
+Subcommand add_task(CLI::App& app) {
+  auto name = std::make_shared<std::string>(), dir = std::make_shared<std::string>();
+  auto mujoco = std::make_shared<std::optional<std::string>>();
+  auto checked = std::make_shared<std::string>();
+  auto color = std::make_shared<ColorMode>(ColorMode::Auto);
+  CLI::App* cmd = app.add_subcommand("task", "Make or check a task folder of your own (docs/tasks.md)");
+  cmd->require_subcommand(1, 1);
+  cmd->add_flag_callback(
+      "--help-config", [] { rv::cli::print_task_keys(); throw CLI::Success(); },
+      "List every key of task.toml with its default and meaning");
+  CLI::App* make = cmd->add_subcommand("new", "Write a task folder to start from");
+  make->add_option("name", *name, "The task's name (a folder of that name is made)")->required();
+  make->add_option("--mujoco", *mujoco, "An MJCF model: its joints, bodies, sites, sensors and actuators are listed");
+  make->add_option("--dir", *dir, "Where the folder is made (default: here)");
+  CLI::App* check = cmd->add_subcommand("check", "Check every part of a task folder");
+  check->add_option("folder", *checked, "The task folder")->required();
+  add_color_option(check, *color);
+  return {cmd, [make, name, mujoco, dir, checked, color] {
+            if (make->parsed()) return rv::cli::run_task_new(*name, *mujoco, dir->empty() ? "." : *dir);
+            return rv::cli::run_task_check(*checked, rv::cli::use_color(*color, true));
+          }};
+}
+
+// The reference commands: explain, tasks (and envs), task.
 std::vector<Subcommand> add_reference(CLI::App& app) {
   auto code = std::make_shared<std::optional<std::string>>();
   CLI::App* explain = app.add_subcommand("explain", "Explain a diagnostic code (or list them)");
   explain->add_option("code", *code, "A code such as RV1005");
-
-  auto env_name = std::make_shared<std::string>();
-  CLI::App* envs = app.add_subcommand("envs", "List the environments and their variables");
-  CLI::App* envs_show = envs->add_subcommand("show", "Show one environment's schema");
-  envs_show->add_option("name", *env_name, "Environment name")->required();
-  return {{explain, [code] { return rv::cli::run_explain(*code); }},
-          {envs, [envs_show, env_name] {
-             return envs_show->parsed() ? rv::cli::run_envs_show(*env_name) : rv::cli::run_envs_list();
-           }}};
+  return {{explain, [code] { return rv::cli::run_explain(*code); }}, add_tasks(app, "tasks", false),
+          add_tasks(app, "envs", true), add_task(app)};
 }
 
 Subcommand add_builtins(CLI::App& app) {
@@ -151,7 +184,8 @@ Subcommand add_builtins(CLI::App& app) {
 std::vector<Subcommand> add_trajectories(CLI::App& app) {
   auto rollout = std::make_shared<rv::cli::RolloutArgs>();
   CLI::App* rollout_cmd = app.add_subcommand("rollout", "Record an episode of a baseline policy");
-  rollout_cmd->add_option("env", rollout->env, "Environment name")->required();
+  rollout_cmd->add_option("task", rollout->env, "A built-in task's name or a task folder");
+  rollout_cmd->add_option("--task", rollout->env, "The same, as an option");
   rollout_cmd->add_option("-o,--output", rollout->output, "Trajectory file to write")->required();
   rollout_cmd->add_option("--policy", rollout->policy, "random, zero or scripted")
       ->check(CLI::IsMember({"random", "zero", "scripted"}));
@@ -165,6 +199,7 @@ std::vector<Subcommand> add_trajectories(CLI::App& app) {
   render_cmd->add_option("-o,--output", render->output, "Video or PNG to write")->required();
   render_cmd->add_option("--width", render->width, "Frame width (even)")->check(CLI::Range(16, 4096));
   render_cmd->add_option("--height", render->height, "Frame height (even)")->check(CLI::Range(16, 4096));
+  render_cmd->add_option("--task", render->task, "The trajectory's task folder, if it moved");
 
   auto replay_path = std::make_shared<std::string>();
   CLI::App* replay_cmd = app.add_subcommand("replay", "Check that a trajectory re-simulates bit for bit");

@@ -2,157 +2,224 @@
 
 #include <fmt/format.h>
 
-#include <stdexcept>
-#include <vector>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
 
+#include "compiler/diagnostics/render.h"
 #include "compiler/support/embedded_file.h"
-#include "envs/door/door_env.h"
-#include "envs/driving/driving_env.h"
-#include "envs/humanoid/humanoid_env.h"
-#include "envs/pendulum/pendulum_env.h"
+#include "envs/mujoco/mjcf_env.h"
 #include "envs/schemas.h"
+#include "envs/task/task_file.h"
 
 namespace rv::envs {
 
-std::span<const EmbeddedFile> embedded_experts();  // generated from envs/*/expert.rv
-std::span<const EmbeddedFile> embedded_aspects();  // generated from envs/*/aspects.rv
+std::span<const EmbeddedFile> embedded_task_files();  // generated: "TASK/FILE" for every built-in folder's data
 
 namespace {
 
-std::string_view embedded_text(std::span<const EmbeddedFile> files, std::string_view name, const char* what) {
-  for (const EmbeddedFile& f : files) {
-    if (f.name == name) return f.text;
-  }
-  throw std::logic_error(fmt::format("no {} embedded for `{}`", what, name));
+namespace fs = std::filesystem;
+
+TaskInfo info_of(const TaskSpec& s) {
+  TaskInfo t;
+  t.name = s.task.name;
+  t.title = s.task.title;
+  t.description = s.task.description;
+  for (const AspectMeasure& a : s.aspects) t.aspects.push_back(a.label);
+  t.fitness = s.fitness.sentence;
+  t.actions = s.actions.description;
+  t.observation = s.observation.description;
+  t.max_episode_steps = s.episode.max_steps;
+  return t;
 }
 
-struct Text {
-  std::vector<AspectMeasure> aspects;
-  std::string fitness, actions, observation;
-};
-
-EnvEntry entry(std::string_view name, std::unique_ptr<Env> (*make)(), Text text, int max_steps,
-               bool small) {
-  const Schema* schema = builtin_schemas().find(name);
-  if (!schema) throw std::logic_error(fmt::format("no schema for environment `{}`", name));
-  EnvEntry e{name, make, {}, embedded_text(embedded_experts(), name, "expert reward"), small, std::move(text.aspects),
-             embedded_text(embedded_aspects(), name, "aspects program")};
-  std::vector<std::string> labels;
-  for (const AspectMeasure& a : e.aspect_measures) labels.push_back(a.label);
-  e.task = {std::string(name), schema->title, schema->description, std::move(labels),
-            std::move(text.fitness), std::move(text.actions), std::move(text.observation), max_steps};
-  return e;
+const std::vector<TaskCode>& codes() {
+  static const std::vector<TaskCode> all = builtin_task_codes();
+  return all;
 }
 
-constexpr AspectOver kMean = AspectOver::Mean, kMin = AspectOver::Min, kMax = AspectOver::Max;
-
-// The street grid's aspects; the loop (no other cars, no intersections)
-// has no collision aspect and calls the turns corners.
-std::vector<AspectMeasure> driving_aspects(bool street_grid) {
-  std::vector<AspectMeasure> a;
-  if (street_grid) a.push_back({"collision avoidance", "collision_avoidance", kMin});
-  a.push_back({"lane keeping", "lane_keeping", kMean});
-  a.push_back({"managing consistent speed", "consistent_speed", kMean});
-  a.push_back({"smooth steering", "smooth_steering", kMean});
-  a.push_back({street_grid ? "intersection and turn handling" : "corner handling", "turn_handling", kMean});
-  return a;
-}
-
-const char* kDrivingActions =
-    "index i in [0, 66): throttle i / 33 (integer division: off or on), steering command "
-    "-0.8 + 0.05 (i % 33), steering angle command x 40 degrees (-32 to +32 in 2 degree steps)";
-const char* kDrivingObservation =
-    "28 values: heading (sin, cos), vx / 10, vy / 10, speed / 10, steering / 0.8, signed "
-    "lateral offset / 4, heading error / pi, centreline points 5, 10 and 20 m ahead in the car "
-    "frame (x / 20, y / 20), 9 rays (-80 to +80 degrees, 20 apart, range / 20; the middle one is "
-    "the front distance), action_list / 0.8, last throttle";
-
-std::unique_ptr<Env> make_driving() {
-  return std::make_unique<driving::DrivingEnv>(driving::street_grid_config());
-}
-std::unique_ptr<Env> make_loop() {
-  return std::make_unique<driving::DrivingEnv>(driving::single_loop_config());
-}
-
-std::unique_ptr<Env> make_humanoid() { return std::make_unique<HumanoidEnv>(); }
-std::unique_ptr<Env> make_door() { return std::make_unique<DoorEnv>(); }
-std::unique_ptr<Env> make_pendulum() { return std::make_unique<PendulumEnv>(); }
-
-std::vector<EnvEntry> build_registry() {
-  std::vector<EnvEntry> r;
-  const std::string eq2 =
-      "Eq. 2: the mean over the episode's steps of -1 on a collision, 0 below 2.5 or above "
-      "15 m/s or farther than 4 m from the nearest waypoint, else the mean of a speed score (1 in "
-      "[8, 11.5] m/s) and a distance score (1 within 0.5 m of a waypoint, 0 beyond 1 m)";
-  r.push_back(entry("driving", make_driving,
-                    {driving_aspects(true), eq2, kDrivingActions, kDrivingObservation},
-                    1000, false));
-  r.push_back(entry("humanoid", make_humanoid,
-                    {{{"stays upright", "stays_upright", kMin}, {"forward speed", "forward_speed", kMean},
-                      {"human-like gait", "human_like_gait", kMean}, {"natural arm movement", "natural_arms", kMean},
-                      {"keeps a straight course", "straight_course", kMean}},
-                     "Eq. 3: the mean forward velocity of the centre of mass over the episode if "
-                     "the humanoid stayed upright for all 1000 steps, else 0",
-                     "17 motor commands in [-0.4, 0.4] (abdomen y, z, x; right hip x, z, y, knee; "
-                     "left hip x, z, y, knee; right shoulder 1, 2, elbow; left shoulder 1, 2, elbow), "
-                     "times gears 100 (300 hip y, 200 knee, 25 arms); frame skip 5 at 0.003 s",
-                     "376 values: qpos without the torso's x and y (22), qvel (23), cinert (14 x 10), "
-                     "cvel (14 x 6), qfrc_actuator (23), cfrc_ext (14 x 6); the world body's rows "
-                     "are included"},
-                    1000, false));
-  r.push_back(entry("door", make_door,
-                    {{{"reaches for the handle", "reaches_handle", kMax}, {"turns the latch", "turns_latch", kMax},
-                      {"pulls the door open", "pulls_open", kMax}, {"opens the door quickly", "opens_quickly", kMean},
-                      {"smooth, natural hand motion", "smooth_motion", kMean}},
-                     "Eq. 4: on success (hinge angle 1.35 rad) in `steps` steps, -steps/700 + "
-                     "75/70 (1.0 at 50 steps or fewer, 0.5 at 400); 0 when the door is not opened",
-                     "28 servo targets in [-1, 1] (clipped), each mapped to its joint's control "
-                     "range: mid + a x half width (arm slide and rotations, wrist, 22 finger joints)",
-                     "39 values: joint angles qpos[1:28] (27), latch angle, hinge angle, palm "
-                     "position (3), handle position (3), palm - handle (3), door open (+1 past 1.0 "
-                     "rad, else -1)"},
-                    400, false));
-  r.push_back(entry("loop", make_loop,
-                    {driving_aspects(false), eq2, kDrivingActions, kDrivingObservation},
-                    500, true));
-  r.push_back(entry("pendulum", make_pendulum,
-                    {{{"keeps the pole upright", "pole_upright", kMin},
-                      {"keeps the cart near the middle", "cart_centred", kMean},
-                      {"gentle, smooth pushes", "gentle_pushes", kMean}},
-                     "the fraction of the 1000 steps the pole stayed within 0.2 rad of vertical",
-                     "one force command in [-3, 3] (clipped), times gear 100, on the cart",
-                     "4 values: cart position, pole angle, cart velocity, pole angular velocity"},
-                    1000, true));
-  return r;
-}
-
-}  // namespace
-
-std::span<const EnvEntry> env_registry() {
-  static const std::vector<EnvEntry> registry = build_registry();
-  return registry;
-}
-
-const EnvEntry* find_env(std::string_view name) {
-  for (const EnvEntry& e : env_registry()) {
-    if (e.name == name) return &e;
+// The C++ that simulates a built-in-simulator task: its folder's, or for a
+// variant its base's.
+const TaskCode* code_for(const TaskSpec& s) {
+  const std::string& folder = s.task.variant_of.empty() ? s.task.name : s.task.variant_of;
+  for (const TaskCode& c : codes()) {
+    if (c.name == folder) return &c;
   }
   return nullptr;
 }
 
-std::string env_names() {
+TaskFiles embedded_files(const std::string& task) {
+  return {"", "envs/" + task, [task](const std::string& file) -> std::optional<std::string> {
+            std::string key = task + "/" + file;
+            for (const EmbeddedFile& f : embedded_task_files()) {
+              if (f.name == key) return std::string(f.text);
+            }
+            return std::nullopt;
+          }};
+}
+
+// Reads a task and checks its programs; the registry's own checks of the
+// simulator follow. nullptr when there were errors.
+std::shared_ptr<const Task> read_task(const TaskFiles& files, Diagnostics& diags,
+                                      const std::function<const TaskSpec*(const std::string&)>& base) {
+  std::optional<TaskSpec> spec = load_task(files, diags, base);
+  if (!spec) return nullptr;
+  std::optional<CheckedTaskPrograms> programs = check_task_programs(*spec, diags);
+  if (!programs) return nullptr;
+  const TaskCode* code = nullptr;
+  if (spec->simulator.kind == "builtin") {
+    code = code_for(*spec);
+    if (!code) {
+      diags.error("RV5005", {}, fmt::format("simulator.kind is builtin, but no built-in task folder `{}` has a simulator",
+                                            spec->task.variant_of.empty() ? spec->task.name : spec->task.variant_of))
+          .set_file(files.shown + "/task.toml")
+          .help("a task of your own is kind = \"mujoco\" (an MJCF model) or kind = \"external\" (your trainer)");
+      return nullptr;
+    }
+  }
+  if (spec->simulator.kind == "mujoco" && !check_mjcf_task(*spec, diags)) return nullptr;
+  return std::make_shared<const Task>(std::make_shared<const TaskSpec>(std::move(*spec)), std::move(*programs), code);
+}
+
+std::vector<std::string> builtin_names() {
+  std::vector<std::string> names;
+  for (const EmbeddedFile& f : embedded_task_files()) {
+    std::string n(f.name);
+    if (n.size() > 10 && n.compare(n.size() - 10, 10, "/task.toml") == 0) names.push_back(n.substr(0, n.size() - 10));
+  }
+  return names;
+}
+
+std::vector<std::shared_ptr<const Task>> load_builtins() {
+  std::vector<std::shared_ptr<const Task>> all;
+  auto base = [&all](const std::string& name) -> const TaskSpec* {
+    for (const auto& t : all) {
+      if (t->name() == name) return &t->spec();
+    }
+    return nullptr;
+  };
+  for (const std::string& name : builtin_names()) {
+    Diagnostics diags;
+    std::shared_ptr<const Task> t = read_task(embedded_files(name), diags, base);
+    if (!t) {  // a shipped task that does not load is a build defect
+      std::fprintf(stderr, "built-in task `%s` does not load:\n", name.c_str());
+      for (const Diagnostic& d : diags.sorted()) std::fprintf(stderr, "  %s: %s\n", d.file.c_str(), d.message.c_str());
+      std::abort();
+    }
+    all.push_back(std::move(t));
+  }
+  return all;
+}
+
+bool looks_like_path(const std::string& s) {
+  std::error_code ec;
+  return s.find('/') != std::string::npos || fs::is_directory(s, ec);
+}
+
+}  // namespace
+
+Task::Task(std::shared_ptr<const TaskSpec> spec, CheckedTaskPrograms programs, const TaskCode* code)
+    : spec_(std::move(spec)), checked_(std::move(programs)), code_(code), info_(info_of(*spec_)) {
+  for (const Schema& s : builtin_schemas().all()) schemas_.add(s);
+  schemas_.add(*spec_->schema);
+}
+
+const TaskPrograms& Task::programs() const {
+  std::call_once(compiled_once_, [this] { programs_ = compile_task_programs(checked_); });
+  return programs_;
+}
+
+std::unique_ptr<Env> Task::make_env() const {
+  if (spec_->simulator.kind == "external") {
+    throw std::logic_error(fmt::format("`{}` has no simulator in revolvec: it is trained by its own trainer "
+                                       "(training.command, docs/tasks.md)", name()));
+  }
+  if (code_) return code_->make(spec_);
+  return make_mjcf_env(spec_, programs());
+}
+
+std::span<const std::shared_ptr<const Task>> builtin_tasks() {
+  static const std::vector<std::shared_ptr<const Task>> all = load_builtins();
+  return all;
+}
+
+const Task* find_builtin(std::string_view name) {
+  for (const auto& t : builtin_tasks()) {
+    if (t->name() == name) return t.get();
+  }
+  return nullptr;
+}
+
+std::string builtin_task_names() {
   std::string out;
-  for (const EnvEntry& e : env_registry()) out += (out.empty() ? "" : ", ") + std::string(e.name);
+  for (const auto& t : builtin_tasks()) out += (out.empty() ? "" : ", ") + t->name();
   return out;
 }
 
-std::unique_ptr<Env> make_env(std::string_view name) {
-  const EnvEntry* e = find_env(name);
-  if (!e) {
-    throw std::invalid_argument(
-        fmt::format("unknown environment `{}` (known: {})", name, env_names()));
+std::string render_task_diagnostics(const Diagnostics& diags, const std::string& dir, bool color) {
+  TaskFiles files = dir.empty() ? TaskFiles{} : folder_files(dir);
+  std::map<std::string, std::vector<Diagnostic>> by_file;
+  for (const Diagnostic& d : diags.sorted()) by_file[d.file].push_back(d);
+  std::string out;
+  for (const auto& [file, list] : by_file) {
+    std::optional<SourceFile> source;
+    std::string prefix = files.shown + "/";
+    if (!files.shown.empty() && file.rfind(prefix, 0) == 0) {
+      if (std::optional<std::string> text = files.read(file.substr(prefix.size()))) source.emplace(file, *text);
+    }
+    out += render_text(list, source ? &*source : nullptr, file, {color});
   }
-  return e->make();
+  return out;
 }
+
+namespace {
+
+// A folder read, its programs checked, and its simulator made once and reset
+// (it must accept the task: its model, its sizes); nullptr on any error.
+std::shared_ptr<const Task> checked_folder_task(const std::string& dir, Diagnostics& diags) {
+  auto base = [](const std::string& name) -> const TaskSpec* {
+    const Task* t = find_builtin(name);
+    return t ? &t->spec() : nullptr;
+  };
+  std::shared_ptr<const Task> t = read_task(folder_files(dir), diags, base);
+  if (!t || !t->simulated()) return t;
+  try {
+    std::unique_ptr<Env> env = t->make_env();
+    env->reset(0);
+  } catch (const std::exception& e) {
+    diags.error("RV5008", {}, e.what()).set_file(t->spec().shown + "/task.toml");
+    return nullptr;
+  }
+  return diags.has_errors() ? nullptr : t;
+}
+
+}  // namespace
+
+bool check_task_folder(const std::string& dir, Diagnostics& diags) { return checked_folder_task(dir, diags) != nullptr; }
+
+std::shared_ptr<const Task> load_task(const std::string& name_or_dir) {
+  if (!looks_like_path(name_or_dir)) {
+    for (const auto& t : builtin_tasks()) {
+      if (t->name() == name_or_dir) return t;
+    }
+    throw TaskError(fmt::format("`{}` is neither a built-in task ({}) nor a task folder", name_or_dir,
+                                builtin_task_names()));
+  }
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const Task>> folders;
+  std::string key = fs::absolute(name_or_dir).lexically_normal().string();
+  while (key.size() > 1 && key.back() == '/') key.pop_back();
+  std::lock_guard lock(mutex);
+  if (auto it = folders.find(key); it != folders.end()) return it->second;
+  Diagnostics diags;
+  std::shared_ptr<const Task> t = checked_folder_task(name_or_dir, diags);
+  if (!t) throw TaskError(render_task_diagnostics(diags, name_or_dir));
+  folders[key] = t;
+  return t;
+}
+
+std::unique_ptr<Env> make_env(const std::string& name_or_dir) { return load_task(name_or_dir)->make_env(); }
 
 }  // namespace rv::envs

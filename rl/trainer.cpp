@@ -11,11 +11,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "compiler/frontend.h"
-#include "envs/core/fitness.h"
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
-#include "envs/schemas.h"
+#include "envs/task/fitness_meter.h"
 #include "rl/agent.h"
 #include "runtime/reward_evaluator.h"
 
@@ -64,9 +62,9 @@ class Run {
   Run(const checked::Program& p, const std::string& text, const TrainConfig& c, const fs::path& out,
       const std::function<void(const TrainProgress&)>& report)
       : program_(p), text_(text), cfg_(c), out_(out), report_(report),
-        env_name_(c.env.empty() ? p.env : c.env), env_(envs::make_env(env_name_)),
+        task_(envs::load_task(c.env.empty() ? p.env : c.env)), env_name_(task_->name()), env_(task_->make_env()),
         reward_(compile_reward(p, {OptLevel::O2})), evaluator_(reward_, c.nonfinite, c.stats_every),
-        meter_(envs::make_fitness_meter(env_name_)), rng_(c.seed) {
+        meter_(std::make_unique<envs::FitnessMeter>(task_->spec(), task_->programs())), rng_(c.seed) {
     if (program_.slot_count != env_->variable_count()) {
       throw std::runtime_error("the program reads " + std::to_string(program_.slot_count) +
                                " variable slots but `" + env_name_ + "` has " +
@@ -87,6 +85,7 @@ class Run {
   TrainConfig cfg_;
   fs::path out_;
   std::function<void(const TrainProgress&)> report_;
+  std::shared_ptr<const envs::Task> task_;
   std::string env_name_;
   std::unique_ptr<envs::Env> env_;
   CompiledReward reward_;
@@ -300,24 +299,17 @@ bool Run::try_resume() {
   return true;
 }
 
-// The task's aspects program (envs/<task>/aspects.rv), compiled: what the
-// evaluation episodes tell a simulated judge about each aspect.
-CompiledReward compile_aspects(const envs::EnvEntry& e) {
-  FrontendResult r = check_text("aspects.rv", std::string(e.aspects_program), envs::builtin_schemas());
-  if (!r.ok()) throw std::logic_error("the aspects program of `" + std::string(e.name) + "` does not check");
-  return compile_reward(*r.checked, {OptLevel::O2});
-}
-
 // Deterministic-policy episodes scored by the fitness function and the
 // task's aspect measures; the first record_episodes of them are saved as
 // trajectories.
 json Run::evaluate() {
-  std::unique_ptr<envs::Env> env = envs::make_env(env_name_);
-  std::unique_ptr<envs::FitnessMeter> meter = envs::make_fitness_meter(env_name_);
-  const envs::EnvEntry& entry = *envs::find_env(env_name_);
-  CompiledReward aspects = compile_aspects(entry);
-  envs::AspectMeter aspect_meter(entry.aspect_measures, aspects.output_names());
-  std::vector<double> out(reward_.output_count()), aspect_out(aspects.output_count());
+  std::unique_ptr<envs::Env> env = task_->make_env();
+  auto meter = std::make_unique<envs::FitnessMeter>(task_->spec(), task_->programs());
+  // What the evaluation episodes tell a simulated judge about each aspect (aspects.rv).
+  const std::shared_ptr<CompiledReward>& aspects = task_->programs().aspects;
+  std::vector<envs::AspectMeasure> measures = aspects ? task_->spec().aspects : std::vector<envs::AspectMeasure>{};
+  envs::AspectMeter aspect_meter(measures, aspects ? aspects->output_names() : std::vector<std::string>{"total"});
+  std::vector<double> out(reward_.output_count()), aspect_out(aspects ? aspects->output_count() : 1);
   std::vector<double> fitness, returns, env_returns, lengths;
   std::vector<NonFiniteCounts> counts(out.size());
   json trajectories = json::array();
@@ -335,7 +327,7 @@ json Run::evaluate() {
       envs::StepResult r = env->step(action);
       meter->observe(*env, r);
       reward_.evaluate(env->variables().data(), out.data());
-      aspects.evaluate(env->variables().data(), aspect_out.data());
+      if (aspects) aspects->evaluate(env->variables().data(), aspect_out.data());
       aspect_meter.step(aspect_out);
       apply_nonfinite_policy(out, {NonFinitePolicy::Bound, cfg_.nonfinite.bound}, counts);
       ret += out[0];

@@ -44,7 +44,8 @@ add_executable(rv_env_tests
   env/door_test.cpp
   env/trajectory_test.cpp
   env/render_test.cpp
-  env/expert_program_test.cpp)
+  env/expert_program_test.cpp
+  env/task_golden_test.cpp)
 target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render rv_runtime rv_compiler doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)

@@ -43,7 +43,7 @@ void Checker::header() {
     if (!context_.known_envs.empty()) {
       d.note("known environments: " + quoted_list(context_.known_envs, "and"));
     }
-    d.help("check against your own schema with `--schema FILE`");
+    d.help("for a task folder of your own, check with `--task DIR`");
   } else {
     out_.slot_count = schema->slot_count;
   }

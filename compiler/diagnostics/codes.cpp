@@ -222,6 +222,52 @@ the position of the error in the schema file.)"},
 missing or has the wrong type, a type string is not a type, names repeat, or a
 named slice falls outside its variable. See docs/language.md, "Environment
 schemas", for the format.)"},
+    // ------------------------------------------------------------ task folders
+    {"RV5001", E, "task folder file missing",
+     R"(A task folder (docs/tasks.md) holds at least task.toml, schema.toml and
+expert.rv; a file task.toml names (fitness.program, mujoco.model) must be there
+too. A variant (task.variant_of) may leave out any file its base has.
+`revolvec task new NAME` writes a folder with every required file.)"},
+    {"RV5002", E, "task.toml is not valid TOML",
+     R"(task.toml could not be parsed as TOML; the position is where the parser
+stopped. Common causes: a string without quotes, a table header written twice,
+an inline table split over several lines.)"},
+    {"RV5003", E, "invalid task.toml key or value",
+     R"(task.toml parsed, but a key is unknown (the message suggests the nearest
+known one), a value has the wrong type, lies outside its bounds, or is not one
+of the allowed words. `revolvec task --help-config` lists every key with its
+meaning; docs/tasks.md has the same table.)"},
+    {"RV5004", E, "conflicting task declarations",
+     R"(Two declarations of the task cannot both hold: an aspect label or an
+aspect's component appears twice, or schema.toml declares a variable named like
+one of the episode variables every task's fitness sees (`episode_step`, `time`,
+`terminated`, `truncated`).)"},
+    {"RV5005", E, "inconsistent task",
+     R"(The task's parts do not fit together: a program in the folder is written
+for another task, aspects.rv lacks the component an aspect names, policy.rv has
+not one component per action, the action space is described inconsistently,
+`variant_of` names no built-in task, a built-in simulator is asked for where no
+folder has one, or the stated control period disagrees with the model.)"},
+    {"RV5006", E, "name not in the model or schema",
+     R"(A generic MuJoCo task maps each variable to a quantity of the model by the
+name of a body, joint, site, sensor or actuator (docs/tasks.md, "Variable
+sources"), starts from a named keyframe, and observes named variables. The
+named element is not in the MJCF model, or the source is not one revolvec
+knows; the message lists what the model has.)"},
+    {"RV5007", E, "actions do not fit the model",
+     R"(A generic MuJoCo task takes one action per actuator, as a box. The stated
+size differs from the model's actuator count, or `action_to_ctrl = "scale"`
+maps into a control range an actuator does not declare (give it `ctrlrange`,
+or use `direct`).)"},
+    {"RV5008", E, "model cannot be loaded",
+     R"(MuJoCo rejected the task's MJCF model (the message is MuJoCo's, with the
+element at fault), or the simulator could not be made from the folder. Open the
+model in MuJoCo's `simulate` to see the same error in context.)"},
+    {"RV5009", E, "variable size does not match its source",
+     R"(A variable's type in schema.toml has a different number of slots than
+the model quantity it is filled from (say `float[3]` from a joint with 7 qpos
+values, or a list of sources whose sizes add up differently). Change the type
+or the source; the message gives both sizes.)"},
 };
 
 }  // namespace

@@ -15,10 +15,16 @@ namespace rv::config {
 
 namespace {
 
-std::string where(const toml::node& n) {
+ConfigProblem problem_at(const toml::node& n, std::string message) {
+  ConfigProblem p;
   const toml::source_region& r = n.source();
-  if (!r.begin) return "(from --set)";
-  return fmt::format("{}:{}:{}", r.path ? *r.path : std::string("config"), r.begin.line, r.begin.column);
+  if (r.begin) {
+    p.file = r.path ? *r.path : std::string("config");
+    p.line = static_cast<int>(r.begin.line);
+    p.column = static_cast<int>(r.begin.column);
+  }
+  p.message = std::move(message);
+  return p;
 }
 
 std::string toml_type(const toml::node& n) {
@@ -143,39 +149,61 @@ std::vector<std::string> same_name_elsewhere(const std::vector<KeySpec>& keys, c
   return out;
 }
 
-std::string unknown_message(const std::vector<KeySpec>& keys, const std::string& prefix, const std::string& name,
-                            const toml::node& n) {
+ConfigProblem unknown_key(const std::vector<KeySpec>& keys, const std::string& prefix, const std::string& shown,
+                          const std::string& name, const toml::node& n) {
   std::vector<std::string> sections = names_in(keys, prefix, true), leaves = names_in(keys, prefix, false);
-  std::string path = prefix + name;
+  std::string path = shown + name;
   std::vector<std::string> all = leaves;
   all.insert(all.end(), sections.begin(), sections.end());
   std::vector<std::string> near = nearest_names(name, all, 2);
-  for (std::string& s : near) s = prefix + s;
+  for (std::string& s : near) s = shown + s;
   if (near.empty()) near = same_name_elsewhere(keys, name);
   std::string hint = near.empty() ? "" : fmt::format("did you mean {}? ", quoted_list(near));
-  if (prefix.empty() && leaves.empty()) {
-    return fmt::format("{}: unknown {} `{}` ({}known tables: {})", where(n), n.is_table() ? "table" : "key", path, hint,
-                       fmt::join(sections, ", "));
+  if (shown.empty() && leaves.empty()) {
+    return problem_at(n, fmt::format("unknown {} `{}` ({}known tables: {})", n.is_table() ? "table" : "key", path,
+                                     hint, fmt::join(sections, ", ")));
   }
-  return fmt::format("{}: unknown key `{}` ({}known keys{}: {})", where(n), path, hint,
-                     prefix.empty() ? "" : fmt::format(" in [{}]", prefix.substr(0, prefix.size() - 1)),
-                     fmt::join(all, ", "));
+  return problem_at(n, fmt::format("unknown key `{}` ({}known keys{}: {})", path, hint,
+                                   shown.empty() ? "" : fmt::format(" in [{}]", shown.substr(0, shown.size() - 1)),
+                                   fmt::join(all, ", ")));
 }
 
 void walk(const std::vector<KeySpec>& keys, void* root, const toml::table& t, const std::string& prefix,
-          std::vector<std::string>& errors) {
+          const std::string& shown, std::vector<ConfigProblem>& errors);
+
+// [[name]]: every element is a table read with the key's item keys.
+void walk_records(const KeySpec& key, void* root, const toml::node& node, const std::string& shown,
+                  std::vector<ConfigProblem>& errors) {
+  const toml::array* a = node.as_array();
+  if (!a || !a->is_array_of_tables()) {
+    errors.push_back(problem_at(node, fmt::format("`{}` must be an array of tables ([[{}]])", shown + key.name, key.name)));
+    return;
+  }
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    void* item = key.append(root, k);
+    walk(*key.item_keys, item, *(*a)[k].as_table(), "", fmt::format("{}{}[{}].", shown, key.name, k), errors);
+  }
+}
+
+void walk(const std::vector<KeySpec>& keys, void* root, const toml::table& t, const std::string& prefix,
+          const std::string& shown, std::vector<ConfigProblem>& errors) {
   for (const auto& [k, node] : t) {
     std::string name(k.str()), path = prefix + name;
     if (const KeySpec* key = find_key(keys, path)) {
+      if (key->item_keys) {
+        walk_records(*key, root, node, shown + prefix, errors);
+        continue;
+      }
       std::string problem;
       Value v = to_value(node, problem);
       if (problem.empty()) problem = key->set(root, v);
-      if (!problem.empty()) errors.push_back(fmt::format("{}: `{}` {}", where(node), path, problem));
+      if (!problem.empty()) errors.push_back(problem_at(node, fmt::format("`{}` {}", shown + path, problem)));
     } else if (is_section(keys, path)) {
-      if (const toml::table* sub = node.as_table()) walk(keys, root, *sub, path + ".", errors);
-      else errors.push_back(fmt::format("{}: `{}` must be a table ([{}]), got {}", where(node), path, path, toml_type(node)));
+      if (const toml::table* sub = node.as_table()) walk(keys, root, *sub, path + ".", shown, errors);
+      else errors.push_back(problem_at(node, fmt::format("`{}` must be a table ([{}]), got {}", shown + path, path,
+                                                          toml_type(node))));
     } else {
-      errors.push_back(unknown_message(keys, prefix, name, node));
+      errors.push_back(unknown_key(keys, prefix, shown + prefix, name, node));
     }
   }
 }
@@ -232,7 +260,34 @@ std::string value_text(const Value& v) {
   return v.dump();
 }
 
+std::string ConfigProblem::where() const {
+  if (line == 0) return file.empty() ? "(from --set)" : file;
+  return fmt::format("{}:{}:{}", file, line, column);
+}
+
+namespace {
+
+std::string joined(const std::vector<ConfigProblem>& problems) {
+  std::vector<std::string> lines;
+  for (const ConfigProblem& p : problems) lines.push_back(p.where() + ": " + p.message);
+  return fmt::format("{}", fmt::join(lines, "\n"));
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::vector<ConfigProblem> problems)
+    : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
+
 namespace detail {
+
+Value object_value(const std::vector<KeySpec>& keys, const void* item) {
+  Value out = Value::object();
+  for (const KeySpec& k : keys) {
+    Value v = k.get(item);
+    if (!v.is_null() && !k.hidden) out[k.name] = v;
+  }
+  return out;
+}
 
 std::string range_text(double lo, double hi) {
   bool open_top = hi >= 9.2e18, open_bottom = lo <= -9.2e18;
@@ -265,12 +320,13 @@ void read_document(const std::vector<KeySpec>& keys, void* root, const std::stri
     doc = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
     const toml::source_region& r = e.source();
-    throw ConfigError(fmt::format("{}:{}:{}: not valid TOML: {}", name, r.begin.line, r.begin.column, e.description()));
+    throw ConfigError({ConfigProblem{name, static_cast<int>(r.begin.line), static_cast<int>(r.begin.column),
+                                     fmt::format("not valid TOML: {}", e.description())}});
   }
   for (const std::string& o : overrides) apply_override(doc, o);
-  std::vector<std::string> errors;
-  walk(keys, root, doc, "", errors);
-  if (!errors.empty()) throw ConfigError(fmt::format("{}", fmt::join(errors, "\n")));
+  std::vector<ConfigProblem> errors;
+  walk(keys, root, doc, "", "", errors);
+  if (!errors.empty()) throw ConfigError(std::move(errors));
 }
 
 void set_assignment(const std::vector<KeySpec>& keys, void* root, const std::string& assignment) {
@@ -302,13 +358,22 @@ std::string describe(const std::vector<KeySpec>& keys, const void* root, const s
   return out;
 }
 
+// A key's default as help and the docs show it: "required" for a
+// non-empty string without one, "unset" for an optional left out.
+std::string default_text(const KeySpec& k, const Value& d) {
+  if (d.is_null()) return "unset";
+  if (d.is_string() && d.get<std::string>().empty()) return k.kind.rfind("a non-empty", 0) == 0 ? "required" : "\"\"";
+  if (d.is_number_float()) return fmt::format("{}", d.get<double>());
+  if (d.is_array() && !d.empty() && d[0].is_string()) return d.dump();
+  return value_text(d);
+}
+
 std::string help(const std::vector<KeySpec>& keys, const void* defaults) {
   std::string out;
   for (const KeySpec& k : keys) {
     if (k.hidden) continue;
-    Value d = k.get(defaults);
-    std::string shown = d.is_number_float() ? fmt::format("{}", d.get<double>()) : value_text(d);
-    out += fmt::format("{}\n    {}; default {}\n    {}\n", k.name, k.kind, shown, k.meaning);
+    std::string d = default_text(k, k.get(defaults));
+    out += fmt::format("{}\n    {}; {}\n    {}\n", k.name, k.kind, d == "required" ? d : "default " + d, k.meaning);
   }
   return out;
 }
@@ -317,14 +382,8 @@ std::string markdown(const std::vector<KeySpec>& keys, const void* defaults) {
   std::string out = "| key | value | default | meaning |\n|---|---|---|---|\n";
   for (const KeySpec& k : keys) {
     if (k.hidden) continue;
-    Value d = k.get(defaults);
-    std::string shown = d.is_null()                                    ? "unset"
-                        : d.is_string() && d.get<std::string>().empty() ? "\"\""
-                        : d.is_number_float()                          ? fmt::format("{}", d.get<double>())
-                                                                        : value_text(d);
-    if (d.is_array() && !d.empty() && d[0].is_string()) shown = d.dump();
     std::string cell;
-    for (char c : shown) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+    for (char c : default_text(k, k.get(defaults))) cell += c == '|' ? std::string("\\|") : std::string(1, c);
     out += fmt::format("| `{}` | {} | `{}` | {} |\n", k.name, k.kind, cell, k.meaning);
   }
   return out;

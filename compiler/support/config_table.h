@@ -19,6 +19,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
@@ -30,9 +31,24 @@
 
 namespace rv::config {
 
+// One problem with a configuration: where (line and column 0 when the
+// value came from --set or has no position) and what.
+struct ConfigProblem {
+  std::string file;
+  int line = 0, column = 0;
+  std::string message;
+  std::string where() const;  // "file:line:col" or "(from --set)"
+};
+
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
+  explicit ConfigError(std::vector<ConfigProblem> problems);
+  // Every problem found (one for an error that is not about a key).
+  const std::vector<ConfigProblem>& problems() const { return problems_; }
+
+ private:
+  std::vector<ConfigProblem> problems_;
 };
 
 using Value = nlohmann::json;
@@ -47,6 +63,10 @@ struct KeySpec {
   std::function<std::string(void* root, const Value& v)> set;
   std::function<Value(const void* root)> get;
   bool hidden = false;  // read (an old spelling) but never written or listed
+  // An array of tables (`[[name]]`): each element is read with `item_keys`
+  // into the object `append` adds to the field (and returns).
+  std::shared_ptr<const std::vector<KeySpec>> item_keys;
+  std::function<void*(void* root, std::size_t index)> append;
 };
 
 // The text of a file, or ConfigError naming it.
@@ -95,6 +115,7 @@ std::string to_toml(const std::vector<KeySpec>& keys, const void* root, const st
 std::string describe(const std::vector<KeySpec>& keys, const void* root, const std::vector<std::string>& skip);
 std::string help(const std::vector<KeySpec>& keys, const void* defaults);
 std::string markdown(const std::vector<KeySpec>& keys, const void* defaults);
+Value object_value(const std::vector<KeySpec>& keys, const void* item);
 std::string range_text(double lo, double hi);
 std::string range_prefix(double lo, double hi);  // "in [0, 1]" or ">= 1"
 std::string check_number(const Value& v, double lo, double hi, bool integer);
@@ -162,9 +183,13 @@ template <class Root, class F>
 KeySpec key(std::string name, std::string kind, std::string meaning, F field,
             std::function<std::string(FieldT<Root, F>&, const Value&)> set,
             std::function<Value(const FieldT<Root, F>&)> get) {
-  return {std::move(name), std::move(kind), std::move(meaning),
-          [field, set](void* r, const Value& v) { return set(field(*static_cast<Root*>(r)), v); },
-          [field, get](const void* r) { return get(field(*static_cast<const Root*>(r))); }};
+  KeySpec k;
+  k.name = std::move(name);
+  k.kind = std::move(kind);
+  k.meaning = std::move(meaning);
+  k.set = [field, set](void* r, const Value& v) { return set(field(*static_cast<Root*>(r)), v); };
+  k.get = [field, get](const void* r) { return get(field(*static_cast<const Root*>(r))); };
+  return k;
 }
 
 // An integer (any integral type) in [lo, hi].
@@ -368,6 +393,45 @@ KeySpec widths(std::string name, F field, std::string meaning) {
       [](const std::vector<int>& x) { return Value(x); });
 }
 
+// A number, or an array of numbers (bounds per element, or one for all).
+template <class Root, class F>
+KeySpec numbers(std::string name, F field, std::string meaning) {
+  return key<Root>(
+      std::move(name), "a number or an array of numbers", std::move(meaning), field,
+      [](std::vector<double>& out, const Value& v) -> std::string {
+        std::vector<double> x;
+        if (v.is_number()) x.push_back(v.get<double>());
+        for (const Value& e : v.is_array() ? v : Value::array()) {
+          if (!e.is_number()) return "must be a number or an array of numbers";
+          x.push_back(e.get<double>());
+        }
+        if (x.empty()) return "must be a number or a non-empty array of numbers";
+        out = std::move(x);
+        return "";
+      },
+      [](const std::vector<double>& x) { return x.empty() ? Value() : x.size() == 1 ? Value(x[0]) : Value(x); });
+}
+
+// An array of integers in [lo, hi].
+template <class Root, class F>
+KeySpec integers(std::string name, F field, int64_t lo, int64_t hi, std::string meaning) {
+  return key<Root>(
+      std::move(name), "an array of integers " + detail::range_prefix(static_cast<double>(lo), static_cast<double>(hi)),
+      std::move(meaning), field,
+      [lo, hi](std::vector<int>& out, const Value& v) -> std::string {
+        std::vector<int> x;
+        for (const Value& e : v.is_array() ? v : Value::array()) {
+          std::string why = detail::check_number(e, static_cast<double>(lo), static_cast<double>(hi), true);
+          if (!why.empty()) return "has an element that " + why;
+          x.push_back(static_cast<int>(e.get<int64_t>()));
+        }
+        if (!v.is_array()) return "must be an array of integers";
+        out = std::move(x);
+        return "";
+      },
+      [](const std::vector<int>& x) { return x.empty() ? Value() : Value(x); });
+}
+
 // A table passed through as JSON (an object); empty means unset.
 template <class Root, class F>
 KeySpec table(std::string name, F field, std::string meaning) {
@@ -379,6 +443,32 @@ KeySpec table(std::string name, F field, std::string meaning) {
         return "";
       },
       [](const Value& x) { return x.is_object() && !x.empty() ? x : Value(); });
+}
+
+// An array of tables, each read with `items`' keys into one element of a
+// std::vector<Item> field (aspects of a task: [[aspects]] label = ...).
+template <class Root, class Item, class F>
+KeySpec records(std::string name, F field, const Table<Item>& items, std::string meaning) {
+  auto item_keys = std::make_shared<const std::vector<KeySpec>>(items.keys());
+  KeySpec k;
+  k.name = std::move(name);
+  k.kind = "an array of tables ([[" + k.name + "]])";
+  k.meaning = std::move(meaning);
+  k.set = [](void*, const Value&) { return std::string("must be an array of tables"); };
+  k.get = [field, item_keys](const void* r) {
+    Value out = Value::array();
+    for (const Item& item : field(*static_cast<Root*>(const_cast<void*>(r)))) {
+      out.push_back(detail::object_value(*item_keys, &item));
+    }
+    return out.empty() ? Value() : out;
+  };
+  k.item_keys = item_keys;
+  k.append = [field](void* r, std::size_t index) -> void* {
+    auto& items = field(*static_cast<Root*>(r));
+    if (index == 0) items.clear();  // a document's [[name]] replaces what the root held
+    return &items.emplace_back();
+  };
+  return k;
 }
 
 }  // namespace rv::config

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/schemas.h"
 
 namespace rv::envs {
 
@@ -29,6 +29,18 @@ Space Space::discrete(std::size_t choices) {
   return s;
 }
 
+Space stated_action_space(const TaskSpec& spec, std::size_t size) {
+  const ActionSpec& a = spec.actions;
+  std::size_t n = a.size > 0 ? static_cast<std::size_t>(a.size) : size;
+  if (a.kind == "discrete") return Space::discrete(n);
+  std::vector<double> lo(n), hi(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = a.low.empty() ? -1.0 : a.low[std::min(i, a.low.size() - 1)];
+    hi[i] = a.high.empty() ? 1.0 : a.high[std::min(i, a.high.size() - 1)];
+  }
+  return Space::box(std::move(lo), std::move(hi));
+}
+
 std::string Space::describe() const {
   if (kind == SpaceKind::Discrete) return fmt::format("Discrete({})", n);
   bool uniform = true;
@@ -37,10 +49,37 @@ std::string Space::describe() const {
   return fmt::format("Box({} values, per-value bounds)", n);
 }
 
-Env::Env(Space action_space, std::size_t observation_size, std::size_t variable_count)
+Env::Env(std::shared_ptr<const TaskSpec> spec, Space action_space, std::size_t observation_size,
+         std::size_t variable_count)
     : observation_(observation_size, 0.0),
       variables_(variable_count, 0.0),
-      action_space_(std::move(action_space)) {}
+      spec_(std::move(spec)),
+      action_space_(std::move(action_space)) {
+  if (!spec_ || !spec_->schema) throw std::logic_error("an environment needs its task's spec and schema");
+  check_stated_actions();
+}
+
+// task.toml may state the action space the simulator has (a built-in's C++
+// decides it); a statement that disagrees is a defect of the folder.
+void Env::check_stated_actions() const {
+  const ActionSpec& a = spec_->actions;
+  bool discrete = action_space_.kind == SpaceKind::Discrete;
+  auto mismatch = [&](const std::string& what) {
+    return std::logic_error(fmt::format("{}: task.toml states {}, the simulator has {}", name(), what,
+                                        action_space_.describe()));
+  };
+  if ((a.kind == "discrete") != discrete) throw mismatch("actions.kind = \"" + a.kind + "\"");
+  if (a.size != 0 && static_cast<std::size_t>(a.size) != action_space_.n) {
+    throw mismatch(fmt::format("actions.size = {}", a.size));
+  }
+  if (discrete) return;
+  for (std::size_t i = 0; i < action_space_.n; ++i) {
+    if (!a.low.empty() && a.low[std::min(i, a.low.size() - 1)] != action_space_.low[i]) throw mismatch("actions.low");
+    if (!a.high.empty() && a.high[std::min(i, a.high.size() - 1)] != action_space_.high[i]) {
+      throw mismatch("actions.high");
+    }
+  }
+}
 
 void Env::reset(uint64_t seed) {
   episode_step_ = 0;
@@ -89,12 +128,11 @@ void Env::validate(std::span<const double> action) const {
   }
 }
 
-void Env::check_schema(std::string_view env, std::span<const VariableDecl> decls) const {
-  const Schema* schema = builtin_schemas().find(env);
-  if (!schema) throw std::logic_error(fmt::format("no schema for environment `{}`", env));
+void Env::check_schema(std::span<const VariableDecl> decls) const {
+  const Schema* schema = &*spec_->schema;
   auto fail = [&](const std::string& what) {
-    throw std::logic_error(fmt::format("environment `{}` does not match envs/{}/schema.toml: {}",
-                                       env, env, what));
+    throw std::logic_error(fmt::format("the simulator of `{}` does not match {}/schema.toml: {}", name(),
+                                       spec_->shown, what));
   };
   if (schema->variables.size() != decls.size()) {
     fail(fmt::format("{} variables declared by the environment, {} in the schema", decls.size(),

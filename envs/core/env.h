@@ -1,6 +1,7 @@
 // The abstract task environment every trainer, recorder and renderer uses.
 //
-// An environment is a deterministic simulator: reset(seed) starts an episode,
+// An environment simulates one task (envs/core/task_spec.h: it is made from
+// the task's spec and answers to its name). It is deterministic: reset(seed) starts an episode,
 // step(action) advances it by one control step. After each call it exposes
 // two flat arrays: the policy's observation and the reward-visible variables
 // of its schema (envs/<name>/schema.toml, slot order, one f64 per slot), so a
@@ -10,10 +11,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "envs/core/task_spec.h"
 
 namespace rv::envs {
 
@@ -36,22 +40,15 @@ struct Space {
   std::string describe() const;
 };
 
+// The action space task.toml states: Discrete(size) or Box(size) with the
+// stated bounds (one for all values or one per value; [-1, 1] unstated).
+// `size` overrides a size the file leaves to the simulator (0).
+Space stated_action_space(const TaskSpec& spec, std::size_t size = 0);
+
 struct StepResult {
   bool terminated = false;  // the task ended (fall, collision, success)
   bool truncated = false;   // the time limit was reached
   bool done() const { return terminated || truncated; }
-};
-
-// What the prompts and the feedback page say about the task.
-struct TaskInfo {
-  std::string name;         // registry key, also the schema's environment name
-  std::string title;        // from the schema
-  std::string description;  // from the schema
-  std::vector<std::string> aspects;  // checkboxes a human judge ticks (satisfactory / needs work)
-  std::string fitness;      // the automatic fitness function, in one sentence
-  std::string actions;      // what an action means
-  std::string observation;  // the policy's observation, part by part
-  int max_episode_steps = 0;
 };
 
 // One reward-visible variable as an environment fills it: name and slot count.
@@ -66,7 +63,10 @@ class Env {
   Env(const Env&) = delete;
   Env& operator=(const Env&) = delete;
 
-  virtual std::string_view name() const = 0;
+  // The task's name (the schema it fills).
+  std::string_view name() const { return spec_->task.name; }
+  const TaskSpec& spec() const { return *spec_; }
+  const std::shared_ptr<const TaskSpec>& spec_pointer() const { return spec_; }
   const Space& action_space() const { return action_space_; }
   std::size_t observation_size() const { return observation_.size(); }
   std::size_t variable_count() const { return variables_.size(); }
@@ -106,15 +106,16 @@ class Env {
   virtual void restore_for_render(std::span<const double> scene, std::span<const double> state) = 0;
 
  protected:
-  explicit Env(Space action_space, std::size_t observation_size, std::size_t variable_count);
+  Env(std::shared_ptr<const TaskSpec> spec, Space action_space, std::size_t observation_size,
+      std::size_t variable_count);
 
   virtual void do_reset(uint64_t seed) = 0;
   // `action` is validated (Discrete: one integral value in range).
   virtual StepResult do_step(std::span<const double> action) = 0;
 
-  // Throws std::logic_error unless `decls` match the schema `env` in name,
+  // Throws std::logic_error unless `decls` match the task's schema in name,
   // order and size, and the variable array has the schema's slot count.
-  void check_schema(std::string_view env, std::span<const VariableDecl> decls) const;
+  void check_schema(std::span<const VariableDecl> decls) const;
 
   std::vector<double> observation_;
   std::vector<double> variables_;
@@ -122,7 +123,9 @@ class Env {
 
  private:
   void validate(std::span<const double> action) const;
+  void check_stated_actions() const;
 
+  std::shared_ptr<const TaskSpec> spec_;
   Space action_space_;
   int episode_step_ = 0;
   uint64_t total_steps_ = 0;

@@ -7,8 +7,6 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "envs/registry.h"
-
 namespace rv::envs {
 
 namespace {
@@ -60,6 +58,7 @@ StepResult Trajectory::result(std::size_t r) const {
 Trajectory Trajectory::begin(const Env& e, uint64_t seed, uint64_t total_steps_before_reset) {
   Trajectory t;
   t.env = std::string(e.name());
+  t.task_folder = e.spec().folder;
   t.seed = seed;
   t.total_steps = total_steps_before_reset;
   t.action_size = e.action_space().action_size();
@@ -84,6 +83,7 @@ void Trajectory::record(const Env& e, std::span<const double> action, StepResult
 
 void save_trajectory(const Trajectory& t, const std::string& path) {
   nlohmann::json h = {{"env", t.env},
+                      {"task_folder", t.task_folder},
                       {"seed", t.seed},
                       {"total_steps", t.total_steps},
                       {"action_size", t.action_size},
@@ -131,6 +131,7 @@ Trajectory load_trajectory(const std::string& path) {
   try {
     nlohmann::json h = nlohmann::json::parse(header);
     t.env = h.at("env").get<std::string>();
+    t.task_folder = h.value("task_folder", std::string());
     t.seed = h.at("seed").get<uint64_t>();
     t.total_steps = h.at("total_steps").get<uint64_t>();
     t.action_size = h.at("action_size").get<std::size_t>();
@@ -161,8 +162,8 @@ Trajectory load_trajectory(const std::string& path) {
   return t;
 }
 
-long replay_mismatch(const Trajectory& t) {
-  std::unique_ptr<Env> env = make_env(t.env);
+long replay_mismatch(const Trajectory& t, Env& fresh) {
+  Env* env = &fresh;
   env->set_total_steps(t.total_steps);
   env->reset(t.seed);
   auto same = [&](std::size_t r) {

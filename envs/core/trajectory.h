@@ -24,7 +24,8 @@ namespace rv::envs {
 struct Trajectory {
   static constexpr uint32_t kVersion = 1;
 
-  std::string env;
+  std::string env;          // the task's name
+  std::string task_folder;  // a folder task's path ("" for a built-in): where to find it again
   uint64_t seed = 0;
   uint64_t total_steps = 0;  // the environment's step counter before reset
   std::size_t action_size = 0, variable_count = 0, state_size = 0;
@@ -34,6 +35,8 @@ struct Trajectory {
   std::vector<float> states;
   std::vector<uint8_t> flags;  // bit 0 terminated, bit 1 truncated
 
+  // What finds the task again (envs/registry.h load_task): the folder, else the name.
+  const std::string& task_reference() const { return task_folder.empty() ? env : task_folder; }
   std::size_t records() const { return rewards.size(); }
   std::size_t steps() const { return records() == 0 ? 0 : records() - 1; }
   std::span<const double> action(std::size_t r) const;
@@ -52,10 +55,10 @@ struct Trajectory {
 void save_trajectory(const Trajectory& t, const std::string& path);
 Trajectory load_trajectory(const std::string& path);
 
-// Re-simulates `t` in a fresh environment of its kind and compares every
-// record bit for bit. Returns the index of the first record that differs,
-// or -1 when the replay is identical.
-long replay_mismatch(const Trajectory& t);
+// Re-simulates `t` in `fresh`, a new environment of its task, and compares
+// every record bit for bit. Returns the index of the first record that
+// differs, or -1 when the replay is identical.
+long replay_mismatch(const Trajectory& t, Env& fresh);
 
 // Runs one episode of `env` from `seed` with `policy` (called with the
 // observation, returning an action) and records it.

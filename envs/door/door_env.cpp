@@ -35,12 +35,12 @@ double expert_door_reward(std::span<const double, 3> d, double hinge,
   return 0.1 * distance - 0.1 * (hinge - 1.57) * (hinge - 1.57) - 1e-5 * velocity + bonus;
 }
 
-DoorEnv::DoorEnv()
-    : MujocoEnv("door", mj::copy_model(mj::shared_model("door")),
-                Space::box(kDoorActions, -1.0, 1.0), kDoorObservation, kSlots, 5),
+DoorEnv::DoorEnv(std::shared_ptr<const TaskSpec> spec)
+    : MujocoEnv(spec, mj::copy_model(mj::shared_model(*spec)), Space::box(kDoorActions, -1.0, 1.0), kDoorObservation,
+                kSlots),
       frame_pos_(3, 0.0),
       ctrl_(kDoorActions, 0.0) {
-  check_schema("door", kVariables);
+  check_schema(kVariables);
   const mjModel& m = model();
   frame_body_ = require_id(m, mjOBJ_BODY, "frame");
   grasp_site_ = require_id(m, mjOBJ_SITE, "S_grasp");

@@ -24,8 +24,7 @@ double expert_door_reward(std::span<const double, 3> palm_to_handle, double hing
 
 class DoorEnv final : public mj::MujocoEnv {
  public:
-  DoorEnv();
-  std::string_view name() const override { return "door"; }
+  explicit DoorEnv(std::shared_ptr<const TaskSpec> spec);
   double expert_reward() const override;
   std::span<const double> scene() const override { return frame_pos_; }
   double hinge_angle() const { return data().qpos[hinge_]; }

@@ -1,5 +1,7 @@
 #include "envs/driving/driving_env.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,14 +33,26 @@ double wrap_pi(double a) { return std::remainder(a, 2 * kPi); }
 
 }  // namespace
 
-DrivingConfig street_grid_config() {
-  static const RoadMap map = RoadMap::street_grid();
-  return {"driving", &map, 40, 4, 1000};
-}
-
-DrivingConfig single_loop_config() {
-  static const RoadMap map = RoadMap::single_loop();
-  return {"loop", &map, 0, 0, 500};
+DrivingConfig driving_config(const TaskSpec& spec) {
+  static const RoadMap grid = RoadMap::street_grid(), loop = RoadMap::single_loop();
+  const nlohmann::json& p = spec.simulator.parameters;
+  DrivingConfig c;
+  std::string map = p.value("map", std::string("street_grid"));
+  if (map != "street_grid" && map != "single_loop") {
+    throw std::invalid_argument(fmt::format("{}: simulator.parameters.map must be street_grid or single_loop, got `{}`",
+                                            spec.task.name, map));
+  }
+  c.map = map == "street_grid" ? &grid : &loop;
+  c.parked_cars = p.value("parked_cars", 0);
+  c.moving_cars = p.value("moving_cars", 0);
+  c.max_steps = spec.episode.max_steps;
+  for (const auto& [key, value] : p.items()) {
+    if (key != "map" && key != "parked_cars" && key != "moving_cars") {
+      throw std::invalid_argument(fmt::format("{}: unknown simulator.parameters.{} (map, parked_cars, moving_cars)",
+                                              spec.task.name, key));
+    }
+  }
+  return c;
 }
 
 double action_steer(int index) { return -0.8 + 0.05 * (index % 33); }
@@ -60,11 +74,11 @@ double expert_driving_reward(double speed, double min_pos, double distance,
   return c_pos * r_pos + c_sm * r_sm + c_speed * r_speed + c_sensor * r_sensor;
 }
 
-DrivingEnv::DrivingEnv(DrivingConfig config)
-    : Env(Space::discrete(kActions), kObservationSize, kSlots),
-      config_(std::move(config)),
+DrivingEnv::DrivingEnv(std::shared_ptr<const TaskSpec> spec)
+    : Env(spec, Space::discrete(kActions), kObservationSize, kSlots),
+      config_(driving_config(*spec)),
       traffic_(*config_.map) {
-  check_schema(config_.name, kVariables);
+  check_schema(kVariables);
   nearby_.reserve(64);
 }
 

@@ -15,16 +15,18 @@
 
 namespace rv::envs::driving {
 
+// What the task's simulator.parameters choose (task.toml): the map
+// ("street_grid" or "single_loop") and the cars on it; the episode length
+// is the task's episode.max_steps.
 struct DrivingConfig {
-  std::string name;        // "driving" or "loop" (the schema it fills)
   const RoadMap* map = nullptr;
   int parked_cars = 0;
   int moving_cars = 0;
   int max_steps = 1000;
 };
 
-DrivingConfig street_grid_config();  // driving: the grid, 40 parked and 4 moving cars
-DrivingConfig single_loop_config();  // loop: the loop, no other cars, 500 steps
+// Throws std::invalid_argument for parameters it does not know.
+DrivingConfig driving_config(const TaskSpec& spec);
 
 // Steering command (in [-0.8, 0.8]) and throttle (0 or 1) of action index i.
 double action_steer(int index);
@@ -41,9 +43,8 @@ inline constexpr std::size_t kObservationSize = 28;
 
 class DrivingEnv final : public Env {
  public:
-  explicit DrivingEnv(DrivingConfig config);
+  explicit DrivingEnv(std::shared_ptr<const TaskSpec> spec);
 
-  std::string_view name() const override { return config_.name; }
   double expert_reward() const override;
   double step_seconds() const override { return 0.1; }
   std::span<const double> scene() const override { return scene_; }

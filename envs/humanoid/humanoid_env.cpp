@@ -36,9 +36,9 @@ double expert_humanoid_reward(double x_velocity, double torso_z, std::span<const
   return 2.5 * w_fwd * x_velocity + healthy - 0.5 * w_ctrl * sum_squares(action);
 }
 
-HumanoidEnv::HumanoidEnv()
-    : MujocoEnv("humanoid", nullptr, Space::box(kActions, -0.4, 0.4), kHumanoidObservation, kSlots, 5) {
-  check_schema("humanoid", kVariables);
+HumanoidEnv::HumanoidEnv(std::shared_ptr<const TaskSpec> spec)
+    : MujocoEnv(std::move(spec), nullptr, Space::box(kActions, -0.4, 0.4), kHumanoidObservation, kSlots) {
+  check_schema(kVariables);
 }
 
 bool HumanoidEnv::healthy() const {

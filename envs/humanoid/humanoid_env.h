@@ -19,8 +19,7 @@ double expert_humanoid_reward(double x_velocity, double torso_z, std::span<const
 
 class HumanoidEnv final : public mj::MujocoEnv {
  public:
-  HumanoidEnv();
-  std::string_view name() const override { return "humanoid"; }
+  explicit HumanoidEnv(std::shared_ptr<const TaskSpec> spec);
   double expert_reward() const override;
   bool healthy() const;
   // The mass-weighted centre of the bodies' centres of mass (xipos).

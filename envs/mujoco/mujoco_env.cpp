@@ -7,14 +7,14 @@
 
 namespace rv::envs::mj {
 
-MujocoEnv::MujocoEnv(std::string_view env, ModelPtr own, Space action_space,
-                     std::size_t observation_size, std::size_t variable_count, int frame_skip)
-    : Env(std::move(action_space), observation_size, variable_count),
+MujocoEnv::MujocoEnv(std::shared_ptr<const TaskSpec> spec, ModelPtr own, Space action_space,
+                     std::size_t observation_size, std::size_t variable_count)
+    : Env(spec, std::move(action_space), observation_size, variable_count),
       owned_(std::move(own)),
-      model_(owned_ ? owned_.get() : &shared_model(env)),
+      model_(owned_ ? owned_.get() : &shared_model(*spec)),
       data_(mj_makeData(model_)),
-      frame_skip_(frame_skip) {
-  if (!data_) throw std::runtime_error(fmt::format("{}: MuJoCo cannot allocate mjData", env));
+      frame_skip_(spec->mujoco.frame_skip) {
+  if (!data_) throw std::runtime_error(fmt::format("{}: MuJoCo cannot allocate mjData", name()));
 }
 
 void MujocoEnv::reset_data() {

@@ -24,9 +24,10 @@ class MujocoEnv : public Env {
   void restore_for_render(std::span<const double> scene, std::span<const double> state) override;
 
  protected:
-  // `own` is a private copy of the model (or null to use the shared one).
-  MujocoEnv(std::string_view env, ModelPtr own, Space action_space, std::size_t observation_size,
-            std::size_t variable_count, int frame_skip);
+  // `own` is a private copy of the model (or null to use the task's shared
+  // one); the frame skip is the spec's mujoco.frame_skip.
+  MujocoEnv(std::shared_ptr<const TaskSpec> spec, ModelPtr own, Space action_space, std::size_t observation_size,
+            std::size_t variable_count);
 
   // ctrl = `ctrl`, then frame_skip mj_step calls.
   void simulate(std::span<const double> ctrl);

@@ -17,9 +17,9 @@ double expert_pendulum_reward(double pole_angle) {
   return std::fabs(pole_angle) <= kMaxAngle ? 1.0 : 0.0;
 }
 
-PendulumEnv::PendulumEnv()
-    : MujocoEnv("pendulum", nullptr, Space::box(1, -3.0, 3.0), 4, 5, 2) {
-  check_schema("pendulum", kVariables);
+PendulumEnv::PendulumEnv(std::shared_ptr<const TaskSpec> spec)
+    : MujocoEnv(std::move(spec), nullptr, Space::box(1, -3.0, 3.0), 4, 5) {
+  check_schema(kVariables);
 }
 
 void PendulumEnv::do_reset(uint64_t seed) {

@@ -15,8 +15,7 @@ double expert_pendulum_reward(double pole_angle);
 
 class PendulumEnv final : public mj::MujocoEnv {
  public:
-  PendulumEnv();
-  std::string_view name() const override { return "pendulum"; }
+  explicit PendulumEnv(std::shared_ptr<const TaskSpec> spec);
   double expert_reward() const override;
 
  protected:

@@ -18,27 +18,37 @@ struct MujocoRenderer::Gl {
 
 namespace {
 
+// The task's camera (render.camera in its task.toml): a camera of the
+// model, or a free camera (following a body when it names one).
 void set_camera(const mj::MujocoEnv& env, mjvCamera& cam, mjvOption& opt) {
   const mjModel& m = env.model();
+  const CameraSpec& c = env.spec().render.camera;
   mjv_defaultCamera(&cam);
   mjv_defaultOption(&opt);
-  if (env.name() == "humanoid") {
-    cam.type = mjCAMERA_TRACKING;  // chase camera: follows the torso
-    cam.trackbodyid = 1;
-    cam.distance = 4.0;
-    cam.azimuth = 90.0;
-    cam.elevation = -12.0;
-    return;
+  if (!c.geom_groups.empty()) {
+    for (int g = 0; g < mjNGROUP; ++g) opt.geomgroup[g] = 0;
+    for (int g : c.geom_groups) opt.geomgroup[g] = 1;
   }
-  const char* fixed = env.name() == "door" ? "vil_camera" : "side";
-  int id = mj_name2id(&m, mjOBJ_CAMERA, fixed);
-  if (id < 0) throw std::logic_error(fmt::format("{}: the model has no camera `{}`", env.name(), fixed));
-  cam.type = mjCAMERA_FIXED;
-  cam.fixedcamid = id;
-  if (env.name() == "door") {
-    for (int g = 0; g < mjNGROUP; ++g) opt.geomgroup[g] = g <= 4;  // the hand's geoms are group 4
+  if (!c.show_sites) {
     for (int g = 0; g < mjNGROUP; ++g) opt.sitegroup[g] = 0;
   }
+  if (!c.name.empty()) {
+    int id = mj_name2id(&m, mjOBJ_CAMERA, c.name.c_str());
+    if (id < 0) throw std::invalid_argument(fmt::format("{}: the model has no camera `{}`", env.name(), c.name));
+    cam.type = mjCAMERA_FIXED;
+    cam.fixedcamid = id;
+    return;
+  }
+  cam.type = mjCAMERA_FREE;
+  if (!c.track_body.empty()) {
+    int id = mj_name2id(&m, mjOBJ_BODY, c.track_body.c_str());
+    if (id < 0) throw std::invalid_argument(fmt::format("{}: the model has no body `{}`", env.name(), c.track_body));
+    cam.type = mjCAMERA_TRACKING;
+    cam.trackbodyid = id;
+  }
+  cam.distance = c.distance;
+  cam.azimuth = c.azimuth;
+  cam.elevation = c.elevation;
 }
 
 }  // namespace

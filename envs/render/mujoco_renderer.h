@@ -1,9 +1,8 @@
 // Offscreen pictures of the MuJoCo tasks without a display: an OSMesa
 // context on Mesa's software renderer (llvmpipe), MuJoCo's offscreen buffer
 // sized to the frame, no multisampling, shadows or reflections (10x faster
-// on a CPU). The camera depends on the task: a chase camera tracking the
-// humanoid's torso from the side, the door model's fixed camera, a side
-// view of the pendulum.
+// on a CPU). The camera is the task's (render.camera in its task.toml: a
+// camera of the model, or a free camera that may follow a body).
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -6,37 +6,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/driving/driving_env.h"
 #include "envs/registry.h"
-#include "envs/render/driving_renderer.h"
-#include "envs/render/mujoco_renderer.h"
 #include "envs/render/video_writer.h"
 
 namespace rv::envs::render {
 
 namespace {
-
-class MujocoScene final : public SceneRenderer {
- public:
-  MujocoScene(const mj::MujocoEnv& env, int w, int h) : renderer_(env, w, h) {}
-  void draw(const Env& env, int, Frame& out) override {
-    renderer_.render(static_cast<const mj::MujocoEnv&>(env), out);
-  }
-
- private:
-  MujocoRenderer renderer_;
-};
-
-class DrivingScene final : public SceneRenderer {
- public:
-  DrivingScene(int w, int h) : renderer_(w, h) {}
-  void draw(const Env& env, int step, Frame& out) override {
-    renderer_.render(static_cast<const driving::DrivingEnv&>(env), step, out);
-  }
-
- private:
-  DrivingRenderer renderer_;
-};
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -44,17 +19,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 
 }  // namespace
 
-std::unique_ptr<SceneRenderer> SceneRenderer::make(const Env& env, int width, int height) {
-  if (auto* d = dynamic_cast<const driving::DrivingEnv*>(&env)) {
-    (void)d;
-    return std::make_unique<DrivingScene>(width, height);
-  }
-  if (auto* m = dynamic_cast<const mj::MujocoEnv*>(&env)) return std::make_unique<MujocoScene>(*m, width, height);
-  throw std::invalid_argument(fmt::format("no renderer for environment `{}`", env.name()));
-}
-
 TrajectoryPlayer::TrajectoryPlayer(const Trajectory& t, int width, int height)
-    : t_(t), env_(make_env(t.env)) {
+    : t_(t), env_(make_env(t.task_reference())) {
   env_->reset(t.seed);  // sizes the render state
   if (t.state_size != env_->state().size() || t.variable_count != env_->variable_count()) {
     throw std::invalid_argument(fmt::format("trajectory sizes do not fit environment `{}`", t.env));

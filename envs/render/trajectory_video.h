@@ -1,8 +1,8 @@
 // From a recorded trajectory to pictures and videos: a player that redraws
-// any record of any registered environment (MuJoCo tasks offscreen, the
-// driving tasks with Cairo), and `render_video`, which `revolvec render`
-// calls. Videos play in real time: records are skipped so that the frame
-// rate stays near 30 per second.
+// any record of any task (as its task.toml's render section says:
+// scene_renderer.h), and `render_video`, which `revolvec render` calls.
+// Videos play in real time: records are skipped so that the frame rate
+// stays near 30 per second.
 #pragma once
 
 #include <memory>
@@ -10,21 +10,14 @@
 
 #include "envs/core/trajectory.h"
 #include "envs/render/frame.h"
+#include "envs/render/scene_renderer.h"
 
 namespace rv::envs::render {
 
-class SceneRenderer {
- public:
-  virtual ~SceneRenderer() = default;
-  // Draws the environment's current (restored) state.
-  virtual void draw(const Env& env, int step, Frame& out) = 0;
-  static std::unique_ptr<SceneRenderer> make(const Env& env, int width, int height);
-};
-
 class TrajectoryPlayer {
  public:
-  // Throws std::invalid_argument for an unknown environment or a trajectory
-  // whose sizes do not fit it.
+  // Throws std::invalid_argument for a task that cannot be found (the
+  // trajectory names it) or a trajectory whose sizes do not fit it.
   TrajectoryPlayer(const Trajectory& t, int width, int height);
   std::size_t stride() const { return stride_; }
   double fps() const;

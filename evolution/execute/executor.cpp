@@ -12,7 +12,7 @@ namespace rv::evo {
 std::vector<std::string> render_command(const std::vector<std::string>& command,
                                         const CommandValues& v) {
   const std::pair<std::string_view, std::string> subst[] = {
-      {"{revolvec}", v.revolvec}, {"{program}", v.program}, {"{env}", v.env},
+      {"{revolvec}", v.revolvec}, {"{program}", v.program}, {"{task}", v.task}, {"{env}", v.task},
       {"{steps}", std::to_string(v.steps)}, {"{seed}", std::to_string(v.seed)},
       {"{out}", v.out}, {"{threads}", std::to_string(v.threads)},
       {"{individual}", std::to_string(v.individual)}};

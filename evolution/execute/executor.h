@@ -81,8 +81,10 @@ std::unique_ptr<Executor> make_executor(const RunConfig& config, const std::stri
 
 // "{revolvec}", "{program}", "{env}", "{steps}", "{seed}", "{out}",
 // "{threads}", "{individual}" in each argument of `command` replaced.
+// {task} (and its old name {env}) is what names the task to a trainer: a
+// built-in task's name, or a task folder's absolute path.
 struct CommandValues {
-  std::string revolvec, program, env, out;
+  std::string revolvec, program, task, out;
   int64_t steps = 0, individual = 0;
   uint64_t seed = 0;
   int threads = 1;

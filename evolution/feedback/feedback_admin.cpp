@@ -55,7 +55,7 @@ ApiReply FeedbackApi::status(const std::string& token) {
   std::lock_guard lock(mutex_);
   if (!who(token, "admin")) return api_error(403, "the admin token is needed");
   std::optional<FeedbackRound> round = open_feedback_round(db_);
-  json body{{"run", run_dir_}, {"env", config_.run.env}, {"generation", db_.last_generation()},
+  json body{{"run", run_dir_}, {"env", config_.run.task}, {"generation", db_.last_generation()},
             {"rating", rating_name(config_.feedback.rating)}, {"min_comparisons", config_.feedback.comparisons},
             {"rounds", rounds_json(db_)}, {"evaluators", evaluators_json(db_)}, {"comparisons", comparisons(db_).size()}};
   body["open_round"] = nullptr;

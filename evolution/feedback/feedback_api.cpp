@@ -67,8 +67,10 @@ ApiReply api_error(int status, const std::string& message) { return {status, {{"
 FeedbackApi::FeedbackApi(std::string run_dir)
     : run_dir_(std::move(run_dir)), db_(RunDb::open(RunDir(run_dir_).db_path())) {
   config_ = parse_config(db_.meta("config"), RunDir(run_dir_).db_path());
-  const envs::EnvEntry* env = envs::find_env(config_.run.env);
-  if (env) aspects_ = env->task.aspects;
+  try {
+    aspects_ = envs::load_task(config_.run.task)->info().aspects;
+  } catch (const envs::TaskError&) {  // the task folder moved: the page still shows the pairs
+  }
   ensure_judging_tables(db_);
 }
 

@@ -55,14 +55,17 @@ void apply_ratings(RunDb& db, int g) {
   });
 }
 
+StatsTextOptions stats_options_of(const PromptsSection& p) { return {p.max_checkpoints, p.still_threshold}; }
+
 class AutoFeedback : public FeedbackProvider {
  public:
-  explicit AutoFeedback(std::string definition) : definition_(std::move(definition)) {}
+  AutoFeedback(std::string definition, StatsTextOptions options)
+      : definition_(std::move(definition)), options_(options) {}
   bool rate(RunDb& db, int g) override {
     db.db().transaction([&] {
       for (Individual& i : trained(db, g)) {
         i.fitness = i.raw_fitness;
-        i.feedback = auto_feedback_text(*i.raw_fitness, definition_, stats_of(i));
+        i.feedback = auto_feedback_text(*i.raw_fitness, definition_, stats_of(i), options_);
         i.status = Status::Rated;
         db.update(i);
       }
@@ -72,6 +75,7 @@ class AutoFeedback : public FeedbackProvider {
 
  private:
   std::string definition_;
+  StatsTextOptions options_;
 };
 
 // The aspect scores a training measured (result.json "aspects"), by label.
@@ -217,11 +221,12 @@ Outcome simulated_outcome(double fa, double fb, double noise, double nu, Rng& rn
 }
 
 std::unique_ptr<FeedbackProvider> make_feedback(const RunConfig& c, const std::string& run_dir) {
-  const envs::EnvEntry* env = envs::find_env(c.run.env);
-  if (!env) throw std::invalid_argument(fmt::format("unknown environment `{}`", c.run.env));
+  std::shared_ptr<const envs::Task> task = envs::load_task(c.run.task);
+  // The stored feedback reads like the prompts: the formula only when they state it.
+  std::string definition = c.prompts.show_fitness_definition ? task->info().fitness : "";
   switch (c.feedback.mode) {
-    case FeedbackMode::Auto: return std::make_unique<AutoFeedback>(env->task.fitness);
-    case FeedbackMode::Simulated: return std::make_unique<SimulatedFeedback>(c, env->task.aspects);
+    case FeedbackMode::Auto: return std::make_unique<AutoFeedback>(definition, stats_options_of(c.prompts));
+    case FeedbackMode::Simulated: return std::make_unique<SimulatedFeedback>(c, task->info().aspects);
     case FeedbackMode::Human: return std::make_unique<HumanFeedback>(run_dir, c.feedback.render_videos);
   }
   return nullptr;

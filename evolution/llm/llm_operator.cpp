@@ -63,8 +63,8 @@ Proposal LlmOperator::propose(const OperatorRequest& r) {
     p.llm_tokens += c.prompt_tokens + c.completion_tokens;
     p.llm_cost += c.cost;
   });
-  std::vector<ChatMessage> messages = conversation(c_.run.env, r, c_.feedback.mode, c_.prompts);
-  ReplyContext rc{c_.run.env, {}, "", client_.shape().max_tokens};
+  std::vector<ChatMessage> messages = conversation(c_.run.task, r, c_.feedback.mode, c_.prompts);
+  ReplyContext rc{c_.run.task, {}, "", client_.shape().max_tokens};
   for (const ParentInfo& parent : r.parents) rc.prompt_programs.push_back(parent.program);
   std::string last_problem;
   for (int round = 0; round <= c_.llm.repair_rounds; ++round) {

@@ -8,7 +8,6 @@
 #include "compiler/builtins/builtins.h"
 #include "compiler/support/embedded_file.h"
 #include "envs/registry.h"
-#include "envs/schemas.h"
 #include "evolution/feedback/stats_text.h"
 
 namespace rv::evo {
@@ -39,9 +38,8 @@ std::string prompt_text(const std::string& name) {
   throw std::invalid_argument(fmt::format("no prompt `{}`", name));
 }
 
-std::string variables_text(const std::string& env) {
-  const Schema* s = envs::builtin_schemas().find(env);
-  if (!s) throw std::invalid_argument(fmt::format("no schema for `{}`", env));
+std::string variables_text(const std::string& task) {
+  const Schema* s = &*envs::load_task(task)->spec().schema;
   std::string out;
   auto line = [&](const SchemaVariable& v, const std::string& extra) {
     out += fmt::format("- `{}: {}`{}{}: {}\n", v.name, to_string(v.type), v.unit.empty() ? "" : fmt::format(" ({})", v.unit),
@@ -54,19 +52,19 @@ std::string variables_text(const std::string& env) {
   return out;
 }
 
-std::string system_prompt(const std::string& env, FeedbackMode mode, const PromptsSection& prompts) {
-  const envs::EnvEntry* e = envs::find_env(env);
-  if (!e) throw std::invalid_argument(fmt::format("unknown environment `{}`", env));
+std::string system_prompt(const std::string& task, FeedbackMode mode, const PromptsSection& prompts) {
+  std::shared_ptr<const envs::Task> t = envs::load_task(task);
+  const envs::TaskInfo& info = t->info();
   std::string fitness =
       mode != FeedbackMode::Auto       ? "Trained policies are judged by people who watch videos of them."
-      : prompts.show_fitness_definition ? fmt::format("Trained policies are scored by this fitness function: {}.", e->task.fitness)
+      : prompts.show_fitness_definition ? fmt::format("Trained policies are scored by this fitness function: {}.", info.fitness)
                                         : "Each trained policy gets a fitness score that reflects how well it performs "
                                           "the task (higher is better).";
   return render_template(prompt_text("system"),
-                         {{"title", e->task.title}, {"description", e->task.description},
-                          {"max_steps", std::to_string(e->task.max_episode_steps)}, {"actions", e->task.actions},
-                          {"observation", e->task.observation}, {"fitness_note", fitness}, {"env", env},
-                          {"reference_card", builtins_reference_card()}, {"variables", variables_text(env)}});
+                         {{"title", info.title}, {"description", info.description},
+                          {"max_steps", std::to_string(info.max_episode_steps)}, {"actions", info.actions},
+                          {"observation", info.observation}, {"fitness_note", fitness}, {"env", t->name()},
+                          {"reference_card", builtins_reference_card()}, {"variables", variables_text(task)}});
 }
 
 namespace {

@@ -8,7 +8,7 @@
 #include "compiler/frontend.h"
 #include "compiler/syntax/printer.h"
 #include "compiler/syntax/program_key.h"
-#include "envs/schemas.h"
+#include "envs/registry.h"
 #include "evolution/operators/program_index.h"
 
 namespace rv::evo {
@@ -54,8 +54,10 @@ struct Checked {
   std::string canonical, key, problem;
 };
 
-Checked check_candidate(const std::string& text, const std::string& env) {
-  FrontendResult r = check_text("reply.rv", text, envs::builtin_schemas());
+Checked check_candidate(const std::string& text, const std::string& task_reference) {
+  std::shared_ptr<const envs::Task> task = envs::load_task(task_reference);
+  const std::string& env = task->name();
+  FrontendResult r = check_text("reply.rv", text, task->schemas());
   Checked c;
   if (!r.ok()) {
     c.problem = "The front end reported these problems (JSON):\n" +
@@ -96,7 +98,7 @@ ReplyVerdict judge_reply(const std::string& reply, const ReplyContext& ctx) {
       saw_copy = true;
       continue;
     }
-    Checked c = check_candidate(text, ctx.env);
+    Checked c = check_candidate(text, ctx.task);
     if (c.ok) {
       v = {ReplyKind::Ok, c.canonical, c.key, ""};
     } else if (!v.ok()) {

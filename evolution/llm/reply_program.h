@@ -29,7 +29,7 @@ struct ReplyVerdict {
 };
 
 struct ReplyContext {
-  std::string env;                           // the task the program must be written for
+  std::string task;                          // the task the program must be written for (its reference)
   std::vector<std::string> prompt_programs;  // the programs the prompt showed
   std::string finish_reason;                 // the endpoint's, for this reply
   int64_t room = 0;                          // the token limit it was asked with

@@ -18,7 +18,7 @@ const char* operation_name(OperationKind k) {
 
 std::unique_ptr<Operator> make_operator(const RunConfig& c, RunDb& db) {
   if (c.op == OperatorKind::Llm) return std::make_unique<LlmOperator>(c, db, api_key_from_env(c.llm));
-  return std::make_unique<OfflineOperator>(c.run.env, c.offline);
+  return std::make_unique<OfflineOperator>(c.run.task, c.offline);
 }
 
 }  // namespace rv::evo

@@ -6,8 +6,6 @@
 #include "compiler/frontend.h"
 #include "compiler/generate/random_program.h"
 #include "compiler/syntax/printer.h"
-#include "envs/registry.h"
-#include "envs/schemas.h"
 #include "evolution/algorithm/sampling.h"
 #include "evolution/operators/gp_crossover.h"
 #include "evolution/operators/gp_mutation.h"
@@ -22,17 +20,18 @@ constexpr int kDraws = 40;  // edits tried before the operator gives up
 std::optional<syntax::Program> parse(const std::string& text) {
   FrontendOptions o;
   o.check = false;
-  FrontendResult r = check_text("parent.rv", text, envs::builtin_schemas(), o);
+  FrontendResult r = check_text("parent.rv", text, SchemaLibrary{}, o);
   if (!r.ok() || !r.syntax) return std::nullopt;
   return std::move(r.syntax);
 }
 
 // The canonical text when it checks without errors.
-std::optional<std::string> checked_text(const syntax::Program& p, std::string* diagnostics) {
+std::optional<std::string> checked_text(const syntax::Program& p, const SchemaLibrary& schemas,
+                                        std::string* diagnostics) {
   std::string text = syntax::print_program(p);
   FrontendOptions o;
   o.lint = false;
-  FrontendResult r = check_text("child.rv", text, envs::builtin_schemas(), o);
+  FrontendResult r = check_text("child.rv", text, schemas, o);
   if (r.ok()) return text;
   if (diagnostics) {
     *diagnostics = render_json(r.diags.sorted(), r.source ? &*r.source : nullptr, "child.rv");
@@ -68,12 +67,8 @@ std::optional<std::string> fresh(const OperatorRequest& r, const std::string& te
 
 }  // namespace
 
-OfflineOperator::OfflineOperator(std::string env, OfflineSection options)
-    : env_(std::move(env)), schema_(envs::builtin_schemas().find(env_)), options_(options) {
-  if (!schema_ || !envs::find_env(env_)) {
-    throw std::invalid_argument(fmt::format("the offline operator has no environment `{}`", env_));
-  }
-}
+OfflineOperator::OfflineOperator(const std::string& task, OfflineSection options)
+    : task_(envs::load_task(task)), schema_(&*task_->spec().schema), options_(options) {}
 
 Proposal OfflineOperator::propose(const OperatorRequest& r) {
   switch (r.kind) {
@@ -91,11 +86,11 @@ Proposal OfflineOperator::propose(const OperatorRequest& r) {
 
 Proposal OfflineOperator::initialise(const OperatorRequest& r) {
   Rng rng(r.seed);
-  std::string expert(envs::find_env(env_)->expert_program);
+  const std::string& expert = task_->expert_program();
   auto base = parse(expert);
   if (!base) return failed("init:expert", "the expert reward does not parse");
   if (r.slot == 0 && r.attempt == 0) {
-    auto text = checked_text(*base, nullptr);
+    auto text = checked_text(*base, task_->schemas(), nullptr);
     auto key = text ? fresh(r, *text) : std::nullopt;
     if (key) return accepted("init:expert", *text, "the environment's expert reward", *key);
   }
@@ -109,7 +104,7 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
     for (int k = 0; k < kDraws; ++k) {
       syntax::Program p = random_program(*schema_, rng.next(), g);
       p.name = fmt::format("random_{}_{}", r.generation, r.slot);
-      auto text = checked_text(p, nullptr);
+      auto text = checked_text(p, task_->schemas(), nullptr);
       auto key = text ? fresh(r, *text) : std::nullopt;
       if (key) return accepted("init:random", *text, "a random program from the generator", *key);
     }
@@ -121,8 +116,8 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
     for (int e = 0; e < edits; ++e) {
       if (auto m = mutate_program(p, *schema_, rng, options_.constant_sigma)) notes.push_back(m->note);
     }
-    auto text = checked_text(p, nullptr);
-    auto key = !notes.empty() && text && *text != *checked_text(*base, nullptr) ? fresh(r, *text) : std::nullopt;
+    auto text = checked_text(p, task_->schemas(), nullptr);
+    auto key = !notes.empty() && text && *text != *checked_text(*base, task_->schemas(), nullptr) ? fresh(r, *text) : std::nullopt;
     if (key) {
       return accepted("init:expert-mutated", *text, fmt::format("the expert reward, {}", fmt::join(notes, "; ")), *key);
     }
@@ -141,7 +136,7 @@ Proposal OfflineOperator::mutate(const OperatorRequest& r) {
     syntax::Program p = std::move(*parse(parent_text));
     auto m = mutate_program(p, *schema_, rng, options_.constant_sigma);
     if (!m) continue;
-    auto text = checked_text(p, &last);
+    auto text = checked_text(p, task_->schemas(), &last);
     auto key = text && *text != parent_text ? fresh(r, *text) : std::nullopt;
     if (key) return accepted("mutation:" + m->kind, *text, m->note, *key);
   }
@@ -160,7 +155,7 @@ Proposal OfflineOperator::crossover(const OperatorRequest& r) {
     syntax::Program child = std::move(*parse(a_text));
     auto done = crossover_programs(child, *b, rng);
     if (!done) continue;
-    auto text = checked_text(child, &last);
+    auto text = checked_text(child, task_->schemas(), &last);
     auto key = text && *text != a_text && *text != b_text ? fresh(r, *text) : std::nullopt;
     if (key) return accepted("crossover", *text, done->note, *key);
   }

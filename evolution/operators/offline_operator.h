@@ -21,6 +21,7 @@
 #pragma once
 
 #include "compiler/schema/schema.h"
+#include "envs/registry.h"
 #include "evolution/operators/operator.h"
 #include "evolution/run/config.h"
 
@@ -28,7 +29,8 @@ namespace rv::evo {
 
 class OfflineOperator : public Operator {
  public:
-  OfflineOperator(std::string env, OfflineSection options);
+  // `task`: a built-in task's name or a task folder's path.
+  OfflineOperator(const std::string& task, OfflineSection options);
   std::string name() const override { return "offline"; }
   Proposal propose(const OperatorRequest& request) override;
 
@@ -37,7 +39,7 @@ class OfflineOperator : public Operator {
   Proposal mutate(const OperatorRequest& request);
   Proposal crossover(const OperatorRequest& request);
 
-  std::string env_;
+  std::shared_ptr<const envs::Task> task_;
   const Schema* schema_;
   OfflineSection options_;
 };

@@ -2,14 +2,13 @@
 
 #include "compiler/frontend.h"
 #include "compiler/syntax/program_key.h"
-#include "envs/schemas.h"
 
 namespace rv::evo {
 
 std::optional<std::string> program_key_of(const std::string& text) {
   FrontendOptions o;
   o.check = false;
-  FrontendResult r = check_text("program.rv", text, envs::builtin_schemas(), o);
+  FrontendResult r = check_text("program.rv", text, SchemaLibrary{}, o);
   if (!r.ok() || !r.syntax) return std::nullopt;
   return syntax::program_key(std::move(*r.syntax));
 }

@@ -36,13 +36,20 @@ using C = RunConfig;
 
 #define FIELD RV_CONFIG_FIELD
 
+// A key read under an old spelling and never written.
+KeySpec hidden(KeySpec k) {
+  k.hidden = true;
+  return k;
+}
+
 const double kInf = HUGE_VAL;
 
 std::vector<KeySpec> run_keys() {
   return {
       string<C>(FIELD(run.name), "run name; the run directory is <directory>/<name>"),
       string<C>(FIELD(run.directory), "where run directories are created"),
-      string<C>(FIELD(run.env), "the environment (revolvec envs)"),
+      string<C>(FIELD(run.task), "a built-in task's name (revolvec tasks) or a task folder's path"),
+      hidden(string<C>("run.env", [](auto& c) -> auto& { return c.run.task; }, "")),  // its name before task folders
       choice<C>(FIELD(run.strategy),
                 {{"revolve", Strategy::Revolve}, {"eureka", Strategy::Eureka},
                  {"mutation-only", Strategy::MutationOnly}, {"crossover-only", Strategy::CrossoverOnly}},
@@ -111,9 +118,7 @@ std::string sbatch_option_problem(const std::string& o) {
 std::vector<KeySpec> execution_keys() {
   static const std::regex time(R"(UNLIMITED|INFINITE|(\d+-)?\d+(:\d+){0,2})");
   static const std::regex memory(R"(\d+[KMGT]?)");
-  KeySpec legacy = string<C>(FIELD(executor.kind), "");  // `training.executor`, its name before [executor]
-  legacy.name = "training.executor";
-  legacy.hidden = true;
+  KeySpec legacy = hidden(string<C>("training.executor", [](auto& c) -> auto& { return c.executor.kind; }, ""));
   return {
       strings<C>(FIELD(training.command), "the trainer command line, with {placeholders}"),
       integer<C>(FIELD(training.steps), 1, INT64_MAX, "environment steps per training"),

@@ -37,7 +37,7 @@ const char* rating_name(RatingMethod m);
 struct RunSection {
   std::string name = "run";             // run name; the run directory is <directory>/<name>
   std::string directory = "runs";       // where run directories are created
-  std::string env = "loop";             // environment (envs/registry.h)
+  std::string task = "loop";            // a built-in task's name or a task folder's path (docs/tasks.md)
   Strategy strategy = Strategy::Revolve;
   uint64_t seed = 0;                    // seeds every random choice of the loop
   int generations = 7;                  // N, counting the initialisation as generation 0
@@ -97,7 +97,7 @@ struct PromptsSection {
 };
 
 struct TrainingSection {
-  std::vector<std::string> command = {"{revolvec}", "train", "{program}", "--env", "{env}",
+  std::vector<std::string> command = {"{revolvec}", "train", "{program}", "--task", "{task}",
                                       "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}",
                                       "--threads", "{threads}"};
   int64_t steps = 100000;               // environment steps per training

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "envs/registry.h"
 #include "evolution/algorithm/population.h"
 #include "evolution/algorithm/sampling.h"
 #include "evolution/execute/training_result.h"
@@ -256,7 +257,8 @@ void EvolutionLoop::write_transcript(const Individual& ind) {
 TrainingJob training_job(const RunConfig& c, const RunDir& dir, const std::string& revolvec,
                          const Individual& ind, int attempt) {
   std::string out = dir.training_dir(ind.id, attempt);
-  CommandValues v{revolvec, dir.program_path(ind.id), c.run.env, out, c.training.steps, ind.id,
+  CommandValues v{revolvec, dir.program_path(ind.id), envs::load_task(c.run.task)->reference(), out, c.training.steps,
+                  ind.id,
                   training_seed(c.run.seed, ind.generation, ind.slot), c.training.threads};
   return {ind.id, render_command(c.training.command, v), out, (fs::path(out) / "train.log").string(),
           c.training.timeout_seconds};
@@ -309,7 +311,7 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
   uint64_t seed = training_seed(c_.run.seed, ind.generation, ind.slot);
   std::string error;
   if (end.kind == EndKind::Exited && end.exit_code == 0) {
-    ResultCheck check = read_training_result(ind.train_dir, c_.run.env, c_.training.steps, seed);
+    ResultCheck check = read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
     if (check.result) {
       ind.status = Status::Trained;
       ind.result = check.result->text;
@@ -324,7 +326,7 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
     error = "the training exited 0 but " + check.error;
   } else {
     error = fmt::format("the training {}", end.message);
-    ResultCheck check = read_training_result(ind.train_dir, c_.run.env, c_.training.steps, seed);
+    ResultCheck check = read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
     if (!check.result && check.error.rfind("result.json says", 0) == 0) error += "; " + check.error;
   }
   error += log_tail((fs::path(ind.train_dir) / "train.log").string());

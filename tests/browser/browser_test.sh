@@ -27,7 +27,7 @@ trap cleanup EXIT
 
 command="training.command=['$fake', '{program}', '--env', '{env}', '--steps', '{steps}', '--seed', '{seed}', '--out', '{out}']"
 "$rv" evolve "$root/examples/presets/judge.toml" --run-dir "$run" --plain --interval 1 \
-  --set run.env=pendulum --set run.generations=1 --set run.individuals=3 --set run.islands=1 \
+  --set run.task=pendulum --set run.generations=1 --set run.individuals=3 --set run.islands=1 \
   --set feedback.mode=human --set feedback.comparisons=1 --set feedback.poll_seconds=0.2 \
   --set training.steps=1000 --set "$command" >"$out/evolve.log" 2>&1 &
 evolve_pid=$!

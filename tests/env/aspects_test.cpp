@@ -16,16 +16,17 @@ namespace rv::envs {
 namespace {
 
 TEST_CASE("every task's aspects program checks and scores each aspect it declares") {
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    FrontendResult r = check_text("aspects.rv", std::string(e.aspects_program), builtin_schemas());
+  for (const auto& t : builtin_tasks()) {
+    CAPTURE(t->name());
+    FrontendResult r = check_text("aspects.rv", t->spec().aspects_program, t->schemas());
     REQUIRE(r.ok());
-    CHECK(r.checked->env == e.name);
-    REQUIRE(e.aspect_measures.size() == e.task.aspects.size());
+    CHECK((r.checked->env == t->name() || r.checked->env == t->spec().task.variant_of));
+    const std::vector<AspectMeasure>& measures = t->spec().aspects;
+    REQUIRE(measures.size() == t->info().aspects.size());
     std::vector<std::string> outputs{"total"};
     for (const checked::Component& c : r.checked->components) outputs.push_back(c.name);
-    CHECK_NOTHROW(AspectMeter(e.aspect_measures, outputs));
-    for (std::size_t k = 0; k < e.aspect_measures.size(); ++k) CHECK(e.aspect_measures[k].label == e.task.aspects[k]);
+    CHECK_NOTHROW(AspectMeter(measures, outputs));
+    CHECK(t->programs().aspects->output_names() == outputs);
   }
 }
 

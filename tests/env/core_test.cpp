@@ -21,30 +21,31 @@ TEST_CASE("spaces describe themselves") {
   CHECK(Space::box({0, -1}, {1, 1}).describe() == "Box(2 values, per-value bounds)");
 }
 
-TEST_CASE("the registry lists every environment and rejects unknown names") {
-  CHECK(env_names() == "driving, humanoid, door, loop, pendulum");
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    CHECK(builtin_schemas().find(e.name));
-    CHECK(!e.task.aspects.empty());
-    CHECK(!e.task.fitness.empty());
-    CHECK(e.task.max_episode_steps > 0);
-    CHECK(e.expert_program.find("for " + std::string(e.name)) != std::string_view::npos);
+TEST_CASE("the registry lists every built-in task and rejects unknown names") {
+  CHECK(builtin_task_names() == "driving, humanoid, door, loop, pendulum");
+  for (const auto& t : builtin_tasks()) {
+    CAPTURE(t->name());
+    CHECK(t->builtin());
+    CHECK(builtin_schemas().find(t->name()));
+    CHECK(!t->info().aspects.empty());
+    CHECK(!t->info().fitness.empty());
+    CHECK(t->info().max_episode_steps > 0);
+    CHECK(t->expert_program().find("for " + t->name()) != std::string::npos);
+    CHECK(t->reference() == t->name());
   }
-  try {
-    make_env("nowhere");
-    FAIL("no exception");
-  } catch (const std::invalid_argument& e) {
-    CHECK(std::string(e.what()) == "unknown environment `nowhere` (known: driving, humanoid, door, loop, pendulum)");
-  }
+  CHECK(find_builtin("loop")->spec().task.variant_of == "driving");
+  CHECK(find_builtin("loop")->code() == find_builtin("driving")->code());
+  CHECK_THROWS_WITH_AS(make_env("nowhere"),
+                       "`nowhere` is neither a built-in task (driving, humanoid, door, loop, pendulum) nor a task folder",
+                       TaskError);
 }
 
 TEST_CASE("every environment fills its schema's slots and validates actions") {
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    std::unique_ptr<Env> env = e.make();
-    CHECK(env->name() == e.name);
-    CHECK(env->variable_count() == builtin_schemas().find(e.name)->slot_count);
+  for (const auto& t : builtin_tasks()) {
+    CAPTURE(t->name());
+    std::unique_ptr<Env> env = t->make_env();
+    CHECK(env->name() == t->name());
+    CHECK(env->variable_count() == builtin_schemas().find(t->name())->slot_count);
     CHECK_THROWS_AS(env->step(std::vector<double>(env->action_space().action_size(), 0.0)),
                     std::logic_error);  // before reset
     env->reset(1);
@@ -75,10 +76,9 @@ TEST_CASE("every environment fills its schema's slots and validates actions") {
 class MisdeclaredEnv final : public Env {
  public:
   explicit MisdeclaredEnv(std::vector<VariableDecl> decls, std::size_t slots)
-      : Env(Space::discrete(2), 1, slots) {
-    check_schema("driving", decls);
+      : Env(find_builtin("driving")->spec_pointer(), stated_action_space(find_builtin("driving")->spec()), 1, slots) {
+    check_schema(decls);
   }
-  std::string_view name() const override { return "misdeclared"; }
   double expert_reward() const override { return 0; }
   double step_seconds() const override { return 1; }
   std::span<const double> scene() const override { return {}; }
@@ -100,7 +100,7 @@ TEST_CASE("an environment whose variables differ from its schema is refused at c
   auto swapped = right;
   std::swap(swapped[0], swapped[1]);
   CHECK_THROWS_WITH_AS(MisdeclaredEnv(swapped, 19),
-                       "environment `driving` does not match envs/driving/schema.toml: variable 0 is "
+                       "the simulator of `driving` does not match envs/driving/schema.toml: variable 0 is "
                        "`curr_y` (1 slots) in the environment, `curr_x` (1 slots) in the schema",
                        std::logic_error);
   auto short_list = right;
@@ -149,8 +149,8 @@ TEST_CASE("instances in parallel threads give the serial results bit for bit") {
 }
 
 TEST_CASE("the variable and observation arrays keep their address across steps") {
-  for (const EnvEntry& e : env_registry()) {
-    std::unique_ptr<Env> env = e.make();
+  for (const auto& t : builtin_tasks()) {
+    std::unique_ptr<Env> env = t->make_env();
     const double* vars = env->variables().data();
     const double* obs = env->observation().data();
     env->reset(0);

@@ -4,11 +4,13 @@
 // scaling, reset ranges, determinism, success and time limit, the reward.
 #include <doctest/doctest.h>
 
+#include "envs/registry.h"
+#include "envs/task/fitness_meter.h"
+
 #include <cmath>
 #include <cstring>
 #include <string>
 
-#include "envs/core/fitness.h"
 #include "envs/door/door_env.h"
 
 namespace rv::envs {
@@ -23,7 +25,7 @@ struct Forward {
 };
 
 TEST_CASE("door model: counts, options and masses of the fact table") {
-  const mjModel& m = mj::shared_model("door");
+  const mjModel& m = mj::shared_model(find_builtin("door")->spec());
   CHECK(m.nq == 30);
   CHECK(m.nv == 30);
   CHECK(m.nu == 28);
@@ -71,7 +73,7 @@ TEST_CASE("door model: counts, options and masses of the fact table") {
 }
 
 TEST_CASE("door model: 28 position servos, tendons and contact pairs") {
-  const mjModel& m = mj::shared_model("door");
+  const mjModel& m = mj::shared_model(find_builtin("door")->spec());
   for (int i = 0; i < 28; ++i) {
     CAPTURE(i);
     double kp = i < 4 ? 500 : i < 6 ? 10 : 1;
@@ -102,7 +104,7 @@ TEST_CASE("door model: 28 position servos, tendons and contact pairs") {
 }
 
 TEST_CASE("door model: every site and body position at qpos = 0 (section J3)") {
-  Forward f(mj::shared_model("door"));
+  Forward f(mj::shared_model(find_builtin("door")->spec()));
   for (const NamedPoint& p : kSitePositions) {
     CAPTURE(p.name);
     int id = mj_name2id(&f.m, mjOBJ_SITE, p.name);
@@ -130,7 +132,7 @@ TEST_CASE("door model: every site and body position at qpos = 0 (section J3)") {
 
 // Section J6: a 10 N m opening torque on the hinge for 2 s, the latch held.
 double hinge_after_push(double latch_angle) {
-  const mjModel& m = mj::shared_model("door");
+  const mjModel& m = mj::shared_model(find_builtin("door")->spec());
   mj::DataPtr d(mj_makeData(&m));
   for (int step = 0; step < 1000; ++step) {
     d->qpos[29] = latch_angle;
@@ -149,7 +151,7 @@ TEST_CASE("the bolt blocks the door until the latch is turned") {
 }
 
 TEST_CASE("door observation, variables and action scaling") {
-  DoorEnv env;
+  DoorEnv env(find_builtin("door")->spec_pointer());
   env.reset(4);
   std::vector<double> a(28, 0.0);
   a[0] = 1.0, a[1] = -1.0, a[4] = 2.0;  // the third is clipped to 1
@@ -181,7 +183,7 @@ TEST_CASE("door observation, variables and action scaling") {
 }
 
 TEST_CASE("door reset: the frame moves within its box, the hand starts at rest") {
-  DoorEnv env, other;
+  DoorEnv env(find_builtin("door")->spec_pointer()), other(find_builtin("door")->spec_pointer());
   const mjModel& m = env.model();
   int frame = mj_name2id(&m, mjOBJ_BODY, "frame");
   for (uint64_t seed = 0; seed < 10; ++seed) {
@@ -203,9 +205,9 @@ TEST_CASE("door reset: the frame moves within its box, the hand starts at rest")
 }
 
 TEST_CASE("door determinism, time limit, success and fitness") {
-  DoorEnv a, b;
+  DoorEnv a(find_builtin("door")->spec_pointer()), b(find_builtin("door")->spec_pointer());
   a.reset(9), b.reset(9);
-  auto meter = make_fitness_meter("door");
+  auto meter = std::make_unique<FitnessMeter>(find_builtin("door")->spec(), find_builtin("door")->programs());
   StepResult r;
   for (int t = 0; !r.done(); ++t) {
     std::vector<double> act(28);

@@ -3,10 +3,12 @@
 // on hand-computed inputs, and that the scripted driver completes episodes.
 #include <doctest/doctest.h>
 
+#include "envs/registry.h"
+#include "envs/task/fitness_meter.h"
+
 #include <cmath>
 #include <cstring>
 
-#include "envs/core/fitness.h"
 #include "envs/driving/driving_env.h"
 #include "envs/driving/scripted_driver.h"
 
@@ -37,14 +39,14 @@ TEST_CASE("66 actions: 33 steering values by throttle off/on") {
   CHECK(action_throttle(33) == 1.0);
   CHECK(action_steer(65) == doctest::Approx(0.8));
   CHECK(action_throttle(65) == 1.0);
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   CHECK(env.action_space().describe() == "Discrete(66)");
   CHECK(env.observation_size() == 28);
   CHECK(env.variable_count() == 19);
 }
 
 TEST_CASE("the street grid: waypoints every 0.5 m, nearest-waypoint and offset queries") {
-  const RoadMap& map = *street_grid_config().map;
+  const RoadMap& map = *driving_config(find_builtin("driving")->spec()).map;
   const auto& w = map.waypoints();
   CHECK(w.size() > 3000);
   for (const RoadPiece& p : map.pieces()) CHECK(p.spacing() <= 0.5 + 1e-12);
@@ -66,7 +68,7 @@ TEST_CASE("the street grid: waypoints every 0.5 m, nearest-waypoint and offset q
 }
 
 TEST_CASE("the front ray measures from the front bumper to the nearest box") {
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   env.reset(3);
   // ego at (40, 0) heading east, a parked car 15 m ahead and one 1 m to the side
   std::vector<double> scene{55.0, 0.0, 0.0, 44.0, 3.5, 0.0};
@@ -80,17 +82,17 @@ TEST_CASE("the front ray measures from the front bumper to the nearest box") {
 }
 
 TEST_CASE("same seed, same trajectory bit for bit; other seeds differ") {
-  DrivingEnv a(street_grid_config()), b(street_grid_config());
+  DrivingEnv a(find_builtin("driving")->spec_pointer()), b(find_builtin("driving")->spec_pointer());
   std::vector<double> ta = run(a, 7, 300), tb = run(b, 7, 300);
   b.set_total_steps(0);
   REQUIRE(ta.size() > 19 * 50);
   // total_step_counter differs between instances only through their history
-  DrivingEnv c(street_grid_config());
+  DrivingEnv c(find_builtin("driving")->spec_pointer());
   std::vector<double> tc = run(c, 7, 300);
   REQUIRE(ta.size() == tc.size());
   CHECK(std::memcmp(ta.data(), tc.data(), ta.size() * sizeof(double)) == 0);
   CHECK(a.scene().size() == 40 * 3);
-  DrivingEnv d(street_grid_config());
+  DrivingEnv d(find_builtin("driving")->spec_pointer());
   d.reset(8);
   std::vector<double> s7(a.scene().begin(), a.scene().end());
   a.reset(7);
@@ -99,7 +101,7 @@ TEST_CASE("same seed, same trajectory bit for bit; other seeds differ") {
 }
 
 TEST_CASE("reset: a rolling start near the middle junction, along a street") {
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   for (uint64_t seed = 0; seed < 40; ++seed) {
     env.reset(seed);
     auto v = env.variables();
@@ -118,7 +120,7 @@ TEST_CASE("reset: a rolling start near the middle junction, along a street") {
 }
 
 TEST_CASE("action_list: four copies of the first command, then a sliding window") {
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   env.reset(1);
   env.step_index(20 + 33);  // steer -0.8 + 1.0 = 0.2
   auto v = env.variables();
@@ -131,7 +133,7 @@ TEST_CASE("action_list: four copies of the first command, then a sliding window"
 }
 
 TEST_CASE("termination: leaving the road, stopping, and the time limit") {
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   env.reset(2);
   StepResult r;
   while (!r.done()) r = env.step_index(65);  // full left, full throttle
@@ -147,9 +149,9 @@ TEST_CASE("termination: leaving the road, stopping, and the time limit") {
   CHECK(env.variables()[7] == 0.0);
   CHECK(env.variables()[6] < 2.0);
 
-  DrivingEnv loop(single_loop_config());
+  DrivingEnv loop(find_builtin("loop")->spec_pointer());
   ScriptedDriver driver;
-  auto meter = make_fitness_meter("loop");
+  auto meter = std::make_unique<FitnessMeter>(find_builtin("loop")->spec(), find_builtin("loop")->programs());
   loop.reset(5);
   r = {};
   while (!r.done()) {
@@ -162,7 +164,7 @@ TEST_CASE("termination: leaving the road, stopping, and the time limit") {
 }
 
 TEST_CASE("a car in the way is a collision before the road edge") {
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   ScriptedDriver driver;
   driver.lateral_target = 3.0;  // drive in the parking lane
   int car_collisions = 0;
@@ -195,7 +197,7 @@ TEST_CASE("the expert reward of appendix C.1 on hand-computed inputs") {
   CHECK(expert_driving_reward(12.0, 0.5, 20.0, straight) ==
         doctest::Approx(0.44 - 0.98 * 0.125 + 0.24));
   // the environment's reward is the expert reward of its variables
-  DrivingEnv env(street_grid_config());
+  DrivingEnv env(find_builtin("driving")->spec_pointer());
   env.reset(4);
   for (int i = 0; i < 20; ++i) {
     env.step_index(16 + 33 * (i % 2));

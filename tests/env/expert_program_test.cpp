@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "envs/core/baseline_policy.h"
+#include "envs/baseline_policy.h"
 #include "envs/core/trajectory.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
@@ -22,21 +22,22 @@ namespace rv::envs {
 namespace {
 
 TEST_CASE("expert.rv evaluated on recorded steps equals the C++ expert reward") {
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    FrontendResult checked = check_text(std::string(e.name) + "/expert.rv", std::string(e.expert_program),
+  for (const auto& task : rv::envs::builtin_tasks()) {
+    const rv::envs::Task& e = *task;
+    CAPTURE(e.name());
+    FrontendResult checked = check_text(e.name() + "/expert.rv", e.expert_program(),
                                         builtin_schemas());
-    REQUIRE_MESSAGE(checked.ok(), render_text(checked.diags.sorted(), &*checked.source, std::string(e.name)));
+    REQUIRE_MESSAGE(checked.ok(), render_text(checked.diags.sorted(), &*checked.source, e.name()));
     const checked::Program& program = *checked.checked;
-    CHECK(program.env == e.name);
+    CHECK(program.env == e.name());
     CompiledReward jit = compile_reward(program);
     Interpreter interp(program);
     std::vector<double> out(jit.output_count()), ref(jit.output_count());
-    std::unique_ptr<Env> env = e.make();
-    bool scripted = e.name == "driving" || e.name == "loop" || e.name == "pendulum";
+    std::unique_ptr<Env> env = e.make_env();
+    bool scripted = e.has_scripted_policy();
     Policy policy = make_baseline_policy(scripted ? "scripted" : "random", *env, 5);
     Trajectory t = record_episode(*env, 5, policy, 200);
-    std::unique_ptr<Env> replay = e.make();
+    std::unique_ptr<Env> replay = e.make_env();
     replay->reset(t.seed);
     int compared = 0;
     double lo = 1e300, hi = -1e300;
@@ -49,12 +50,15 @@ TEST_CASE("expert.rv evaluated on recorded steps equals the C++ expert reward") 
       double program_value = out[0];
       double cpp = replay->expert_reward();
       CHECK(program_value == doctest::Approx(cpp).epsilon(1e-12));
-      if (e.name != "humanoid") CHECK(t.rewards[r] == doctest::Approx(program_value).epsilon(1e-12));
+      // the environment's own reward is env_reward.rv where the folder has one, else the expert reward
+      std::vector<double> own(e.programs().env_reward->output_count());
+      e.programs().env_reward->evaluate(vars.data(), own.data());
+      CHECK(t.rewards[r] == doctest::Approx(own[0]).epsilon(1e-12));
       lo = std::min(lo, cpp), hi = std::max(hi, cpp);
       ++compared;
     }
     CHECK(compared >= 10);
-    if (e.name != "pendulum") CHECK(hi > lo);  // the steps exercise the reward, not one constant
+    if (program.components.size() > 1) CHECK(hi > lo);  // the steps exercise the reward, not one constant
   }
 }
 

@@ -3,10 +3,12 @@
 // termination, determinism, and the v4 and expert rewards.
 #include <doctest/doctest.h>
 
+#include "envs/registry.h"
+#include "envs/task/fitness_meter.h"
+
 #include <cmath>
 #include <cstring>
 
-#include "envs/core/fitness.h"
 #include "envs/humanoid/humanoid_env.h"
 
 namespace rv::envs {
@@ -19,7 +21,7 @@ std::vector<double> wiggle(int step) {
 }
 
 TEST_CASE("the humanoid model matches the fact table") {
-  HumanoidEnv env;
+  HumanoidEnv env(find_builtin("humanoid")->spec_pointer());
   const mjModel& m = env.model();
   CHECK(m.nq == 24);
   CHECK(m.nv == 23);
@@ -62,7 +64,7 @@ TEST_CASE("the humanoid model matches the fact table") {
 }
 
 TEST_CASE("the observation: qpos[2:], qvel, cinert, cvel, qfrc_actuator, cfrc_ext") {
-  HumanoidEnv env;
+  HumanoidEnv env(find_builtin("humanoid")->spec_pointer());
   env.reset(11);
   for (int t = 0; t < 18; ++t) env.step(std::vector<double>(17, 0.0));  // lands on its feet at step 10
   env.step(wiggle(14));
@@ -94,7 +96,7 @@ TEST_CASE("the observation: qpos[2:], qvel, cinert, cvel, qfrc_actuator, cfrc_ex
 }
 
 TEST_CASE("reset: qpos0 plus U(-0.01, 0.01) on all 24, qvel U(-0.01, 0.01)") {
-  HumanoidEnv env;
+  HumanoidEnv env(find_builtin("humanoid")->spec_pointer());
   const mjModel& m = env.model();
   double spread = 0;
   for (uint64_t seed = 0; seed < 10; ++seed) {
@@ -112,7 +114,7 @@ TEST_CASE("reset: qpos0 plus U(-0.01, 0.01) on all 24, qvel U(-0.01, 0.01)") {
 }
 
 TEST_CASE("same seed, same trajectory bit for bit") {
-  HumanoidEnv a, b;
+  HumanoidEnv a(find_builtin("humanoid")->spec_pointer()), b(find_builtin("humanoid")->spec_pointer());
   a.reset(5);
   b.reset(5);
   for (int t = 0; t < 15; ++t) {
@@ -125,9 +127,9 @@ TEST_CASE("same seed, same trajectory bit for bit") {
 }
 
 TEST_CASE("healthy strictly inside (1, 2); falling terminates; the fitness is then 0") {
-  HumanoidEnv env;
+  HumanoidEnv env(find_builtin("humanoid")->spec_pointer());
   env.reset(3);
-  auto meter = make_fitness_meter("humanoid");
+  auto meter = std::make_unique<FitnessMeter>(find_builtin("humanoid")->spec(), find_builtin("humanoid")->programs());
   std::vector<double> zero(17, 0.0);
   StepResult r;
   while (!r.done()) {
@@ -149,7 +151,7 @@ TEST_CASE("rewards: v4's reference and the paper's expert reward") {
   CHECK(expert_humanoid_reward(2.0, 1.4, a) == doctest::Approx(6.25 + 15 - 0.05));  // 21.2
   CHECK(expert_humanoid_reward(2.0, 2.0, a) == doctest::Approx(6.25 - 0.05));  // not healthy at 2.0
   CHECK(expert_humanoid_reward(2.0, 1.0, a) == doctest::Approx(6.25 - 0.05));
-  HumanoidEnv env;
+  HumanoidEnv env(find_builtin("humanoid")->spec_pointer());
   env.reset(2);
   double x0, y0;
   env.mass_centre(x0, y0);

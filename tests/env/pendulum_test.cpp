@@ -2,17 +2,19 @@
 // limit, the reference reward and the fitness.
 #include <doctest/doctest.h>
 
+#include "envs/registry.h"
+#include "envs/task/fitness_meter.h"
+
 #include <algorithm>
 #include <cmath>
 
-#include "envs/core/fitness.h"
 #include "envs/pendulum/pendulum_env.h"
 
 namespace rv::envs {
 namespace {
 
 TEST_CASE("pendulum model, spaces and observation") {
-  PendulumEnv env;
+  PendulumEnv env(find_builtin("pendulum")->spec_pointer());
   CHECK(env.model().nq == 2);
   CHECK(env.model().nu == 1);
   CHECK(env.control_dt() == doctest::Approx(0.04));
@@ -32,9 +34,9 @@ TEST_CASE("pendulum model, spaces and observation") {
 }
 
 TEST_CASE("pushing one way tips the pole over; the fitness counts the upright steps") {
-  PendulumEnv env;
+  PendulumEnv env(find_builtin("pendulum")->spec_pointer());
   env.reset(2);
-  auto meter = make_fitness_meter("pendulum");
+  auto meter = std::make_unique<FitnessMeter>(find_builtin("pendulum")->spec(), find_builtin("pendulum")->programs());
   StepResult r;
   while (!r.done()) {
     r = env.step(std::vector<double>{3.0});
@@ -49,9 +51,9 @@ TEST_CASE("pushing one way tips the pole over; the fitness counts the upright st
 }
 
 TEST_CASE("a balancing controller lasts 1000 steps") {
-  PendulumEnv env;
+  PendulumEnv env(find_builtin("pendulum")->spec_pointer());
   env.reset(3);
-  auto meter = make_fitness_meter("pendulum");
+  auto meter = std::make_unique<FitnessMeter>(find_builtin("pendulum")->spec(), find_builtin("pendulum")->programs());
   StepResult r;
   while (!r.done()) {
     auto o = env.observation();

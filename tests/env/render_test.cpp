@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "envs/core/baseline_policy.h"
+#include "envs/baseline_policy.h"
 #include "envs/registry.h"
 #include "envs/render/trajectory_video.h"
 #include "envs/render/video_writer.h"
@@ -21,9 +21,10 @@ std::filesystem::path out_dir() {
 }
 
 TEST_CASE("a rendered frame of every environment shows the scene") {
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    std::unique_ptr<Env> env = e.make();
+  for (const auto& task : rv::envs::builtin_tasks()) {
+    const rv::envs::Task& e = *task;
+    CAPTURE(e.name());
+    std::unique_ptr<Env> env = e.make_env();
     Trajectory t = record_episode(*env, 2, make_baseline_policy("random", *env, 2), 12);
     TrajectoryPlayer player(t, 320, 240);
     Frame frame;
@@ -40,7 +41,7 @@ TEST_CASE("a rendered frame of every environment shows the scene") {
     CHECK(s.stddev > 8);            // not flat
     CHECK(s.distinct_colours > 12);  // shading, several objects
     CHECK(s.dominant_share < 0.8);  // the background does not fill the picture
-    write_png(frame, (out_dir() / (std::string(e.name) + ".png")).string());
+    write_png(frame, (out_dir() / (e.name() + ".png")).string());
   }
 }
 

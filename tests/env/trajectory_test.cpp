@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "envs/core/baseline_policy.h"
+#include "envs/baseline_policy.h"
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
 
@@ -18,9 +18,10 @@ std::string temp_path(const std::string& name) {
 }
 
 TEST_CASE("record, save, load and replay every environment") {
-  for (const EnvEntry& e : env_registry()) {
-    CAPTURE(e.name);
-    std::unique_ptr<Env> env = e.make();
+  for (const auto& task : rv::envs::builtin_tasks()) {
+    const rv::envs::Task& e = *task;
+    CAPTURE(e.name());
+    std::unique_ptr<Env> env = e.make_env();
     env->reset(0);
     env->step(std::vector<double>(env->action_space().action_size(), 0.0));  // total steps != 0
     Policy policy = make_baseline_policy("random", *env, 3);
@@ -28,7 +29,7 @@ TEST_CASE("record, save, load and replay every environment") {
     CHECK(t.total_steps == 1);
     CHECK(t.records() == t.steps() + 1);
     CHECK(t.steps() >= 5);
-    std::string path = temp_path(std::string(e.name) + ".rvtraj");
+    std::string path = temp_path(e.name() + ".rvtraj");
     save_trajectory(t, path);
     Trajectory u = load_trajectory(path);
     CHECK(u.env == t.env);
@@ -39,10 +40,10 @@ TEST_CASE("record, save, load and replay every environment") {
     CHECK(u.states == t.states);
     CHECK(u.flags == t.flags);
     CHECK(u.rewards == t.rewards);
-    CHECK(replay_mismatch(u) == -1);
+    CHECK(replay_mismatch(u, *make_env(u.task_reference())) == -1);
     // a changed action shows up where it was changed
     u.actions[3 * u.action_size] = env->action_space().kind == SpaceKind::Discrete ? 5 : 0.123;
-    CHECK(replay_mismatch(u) == 3);
+    CHECK(replay_mismatch(u, *make_env(u.task_reference())) == 3);
     std::filesystem::remove(path);
   }
 }

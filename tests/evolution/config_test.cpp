@@ -17,7 +17,7 @@ TEST_CASE("config: the paper's defaults and a round trip through the resolved TO
   CHECK(c.run.islands == 13);
   CHECK(c.run.mutation_probability == 0.5);
   CHECK(c.llm.repair_rounds == 2);
-  c.run.env = "pendulum";
+  c.run.task = "pendulum";
   c.training.command = {"a", "{program}"};
   c.feedback.mode = FeedbackMode::Simulated;
   RunConfig back = parse_config(config_to_toml(c), "resolved.toml");
@@ -37,7 +37,7 @@ TEST_CASE("config: unknown keys, wrong types and ranges are errors with position
     CHECK(m.find("bad.toml:3:") != std::string::npos);
     CHECK(m.find("unknown key `run.islnds`") != std::string::npos);
     CHECK(m.find("did you mean `run.islands`?") != std::string::npos);
-    CHECK(m.find("known keys in [run]: name, directory, env") != std::string::npos);
+    CHECK(m.find("known keys in [run]: name, directory, task") != std::string::npos);
     CHECK(m.find("`run.mutation_probability` must be in [0, 1], got 1.5") != std::string::npos);
     CHECK(m.find("`training.slots` must be in [1, 4096], got 0") != std::string::npos);
     CHECK(m.find("unknown table `bogus`") != std::string::npos);

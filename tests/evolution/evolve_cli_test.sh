@@ -12,7 +12,7 @@ printf '[run]\ngenerations = "two"\n[trainng]\n' >"$tmp/bad.toml"
 expect 2 'run.generations. must be an integer' -- "$rv" evolve "$tmp/bad.toml"
 expect 2 'unknown table .trainng.' -- "$rv" evolve "$tmp/bad.toml"
 expect 2 'give a configuration file, or --resume' -- "$rv" evolve
-expect 2 'run.env .nowhere. is not an environment' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/x" --set run.env=nowhere
+expect 2 'run.task: .nowhere. is neither a built-in task' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/x" --set run.task=nowhere
 expect 2 'llm.model is not set' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/y" --set operator.kind=llm
 expect 2 'needs an API key in \$REVOLVEC_TEST_NO_KEY' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/y" \
   --set operator.kind=llm --set llm.model=gpt-4o --set llm.api_key_env=REVOLVEC_TEST_NO_KEY

@@ -1,14 +1,16 @@
 // A stand-in for `revolvec train` (issue 5) with the same command line and
 // result file, for the evolution tests and the comparison script until real
 // training exists:
-//   rv_fake_trainer PROGRAM.rv --env NAME --steps N --seed S --out DIR [--threads T]
+//   rv_fake_trainer PROGRAM.rv --task NAME|DIR --steps N --seed S --out DIR [--threads T]
 //
-// It does not learn a policy. It rolls out fixed episodes of the
-// environment's baseline policies, evaluates the program on every state with
-// the JIT (component statistics and non-finite counts as a trainer would
-// record them), and scores it by how well its reward ranks those states like
-// the task's own per-step quality: fitness = (1 + Pearson correlation) / 2.
-// Each of the task's aspects (envs/<task>/aspects.rv) is scored by how much
+// It does not learn a policy. It rolls out fixed episodes of the task's
+// baseline policies, evaluates the program on every state with the JIT
+// (component statistics and non-finite counts as a trainer would record
+// them), and scores it by how well its reward ranks those states like the
+// task's aspects do (the mean of the aspects program's per-step scores, or
+// the task's own reward when it has no aspects): fitness = (1 + Pearson
+// correlation) / 2. It knows no task by name: any task folder works.
+// Each of the task's aspects (its aspects.rv) is scored by how much
 // more the reward follows that aspect's per-step measure than it follows the
 // aspects on average (the aspects correlate with each other across these
 // episodes, a good driver being good at all of them): 0.5 + 2 (rho_k -
@@ -40,11 +42,9 @@
 
 #include "compiler/frontend.h"
 #include "compiler/diagnostics/render.h"
-#include "envs/core/baseline_policy.h"
-#include "envs/core/fitness.h"
+#include "envs/baseline_policy.h"
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
-#include "envs/schemas.h"
 #include "runtime/jit/compiled_reward.h"
 #include "runtime/reward_evaluator.h"
 
@@ -54,7 +54,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct Args {
-  std::string program, env, out;
+  std::string program, task, out;
   int64_t steps = 0;
   uint64_t seed = 0;
 };
@@ -67,7 +67,7 @@ Args parse_args(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument("missing value after " + s);
       return std::string(argv[++i]);
     };
-    if (s == "--env") a.env = next();
+    if (s == "--task" || s == "--env") a.task = next();
     else if (s == "--steps") a.steps = std::stoll(next());
     else if (s == "--seed") a.seed = std::stoull(next());
     else if (s == "--out") a.out = next();
@@ -75,21 +75,8 @@ Args parse_args(int argc, char** argv) {
     else if (a.program.empty()) a.program = s;
     else throw std::invalid_argument("unexpected argument " + s);
   }
-  if (a.program.empty() || a.env.empty() || a.out.empty()) throw std::invalid_argument("need PROGRAM --env --out");
+  if (a.program.empty() || a.task.empty() || a.out.empty()) throw std::invalid_argument("need PROGRAM --task --out");
   return a;
-}
-
-// The task's per-step quality the reward should rank states by.
-double step_quality(const rv::envs::Env& env) {
-  auto v = env.variables();
-  std::string_view n = env.name();
-  const rv::Schema& schema = *rv::envs::builtin_schemas().find(n);
-  auto at = [&](const char* name) { return v[schema.find(name)->slot]; };
-  if (n == "loop" || n == "driving") return rv::envs::driving_step_fitness(at("collision") != 0, at("speed"), at("min_pos"));
-  if (n == "pendulum") {
-    return std::exp(-std::pow(at("pole_angle") / 0.05, 2)) * std::exp(-std::pow(at("cart_position"), 2));
-  }
-  return env.expert_reward();
 }
 
 double pearson(const std::vector<double>& x, const std::vector<double>& y) {
@@ -134,34 +121,48 @@ struct Evaluation {
   json fitness = json::array(), returns = json::array(), lengths = json::array();
 };
 
-// The task's aspects program and where each aspect's component is among its outputs.
+// The task's aspects program, where each aspect's component is among its
+// outputs, and the quality signal: their mean, else the task's own reward.
 struct Aspects {
-  rv::CompiledReward program;
+  std::shared_ptr<rv::CompiledReward> program, quality;
   std::vector<std::size_t> index;
-  std::vector<double> out;
+  std::vector<double> out, quality_out;
+
+  double step(std::span<const double> v, std::vector<std::vector<double>>& series) {
+    if (!program) {
+      quality->evaluate(v.data(), quality_out.data());
+      return quality_out[0];
+    }
+    program->evaluate(v.data(), out.data());
+    double sum = 0;
+    for (std::size_t k = 0; k < index.size(); ++k) series[k].push_back(out[index[k]]), sum += out[index[k]];
+    return sum / static_cast<double>(index.size());
+  }
 };
 
-Aspects compile_aspects(const std::string& env) {
-  const rv::envs::EnvEntry& e = *rv::envs::find_env(env);
-  rv::FrontendResult r = rv::check_text("aspects.rv", std::string(e.aspects_program), rv::envs::builtin_schemas());
-  if (!r.ok()) throw std::logic_error("the aspects program of " + env + " does not check");
-  Aspects a{rv::compile_reward(*r.checked, {rv::OptLevel::O0, false}), {}, {}};
-  const std::vector<std::string>& names = a.program.output_names();
-  for (const rv::envs::AspectMeasure& m : e.aspect_measures) {
+Aspects task_aspects(const rv::envs::Task& task) {
+  const rv::envs::TaskPrograms& p = task.programs();
+  Aspects a;
+  a.quality = p.env_reward;
+  a.quality_out.resize(a.quality->output_count());
+  if (!p.aspects || task.spec().aspects.empty()) return a;
+  a.program = p.aspects;
+  const std::vector<std::string>& names = a.program->output_names();
+  for (const rv::envs::AspectMeasure& m : task.spec().aspects) {
     a.index.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), m.component) - names.begin()));
   }
   a.out.resize(names.size());
   return a;
 }
 
-Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval, Aspects& aspects) {
-  std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(a.env);
+Evaluation evaluate(const Args& a, const rv::envs::Task& task, rv::RewardEvaluator& eval, Aspects& aspects) {
+  std::unique_ptr<rv::envs::Env> env = task.make_env();
   Evaluation out;
   out.aspects.resize(aspects.index.size());
   const char* policies[] = {"scripted", "random", "scripted", "zero"};
   for (int e = 0; e < 4; ++e) {
     std::string kind = policies[e];
-    if (kind == "scripted" && (a.env == "humanoid" || a.env == "door")) kind = "random";
+    if (kind == "scripted" && !task.has_scripted_policy()) kind = "random";
     auto policy = rv::envs::make_baseline_policy(kind, *env, 11 + static_cast<uint64_t>(e));
     env->reset(100 + static_cast<uint64_t>(e));
     rv::envs::Trajectory t = rv::envs::Trajectory::begin(*env, 100 + static_cast<uint64_t>(e), 0);
@@ -174,9 +175,7 @@ Evaluation evaluate(const Args& a, rv::RewardEvaluator& eval, Aspects& aspects) 
       double rw = eval.step(env->variables());
       ret += rw;
       er.push_back(rw);
-      eq.push_back(step_quality(*env));
-      aspects.program.evaluate(env->variables().data(), aspects.out.data());
-      for (std::size_t k = 0; k < aspects.index.size(); ++k) out.aspects[k].push_back(aspects.out[aspects.index[k]]);
+      eq.push_back(aspects.step(env->variables(), out.aspects));
     }
     eval.end_episode();
     if (e == 0) rv::envs::save_trajectory(t, (fs::path(a.out) / "eval_0.traj").string());
@@ -210,26 +209,27 @@ int run(const Args& a) {
   std::string mode = directive(text);
   if (std::optional<int> code = act_out(a, mode)) return *code;
 
-  rv::FrontendResult r = rv::check_text(a.program, text, rv::envs::builtin_schemas());
+  std::shared_ptr<const rv::envs::Task> task = rv::envs::load_task(a.task);
+  rv::FrontendResult r = rv::check_text(a.program, text, task->schemas());
   if (!r.ok()) return fail(a, rv::render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, a.program), 1);
-  if (r.checked->env != a.env) return fail(a, "the program is for " + r.checked->env, 1);
+  if (r.checked->env != task->name()) return fail(a, "the program is for " + r.checked->env, 1);
   rv::CompiledReward reward = rv::compile_reward(*r.checked, {rv::OptLevel::O0, false});
   rv::RewardEvaluator eval(reward, {}, 1);
-  Aspects aspects = compile_aspects(a.env);
-  Evaluation ev = evaluate(a, eval, aspects);
+  Aspects aspects = task_aspects(*task);
+  Evaluation ev = evaluate(a, *task, eval, aspects);
   eval.stats().checkpoint();
   double fit = 0.5 * (1 + pearson(ev.rewards, ev.quality));
   json aspect_scores = json::object();
-  const std::vector<rv::envs::AspectMeasure>& measures = rv::envs::find_env(a.env)->aspect_measures;
+  const std::vector<rv::envs::AspectMeasure>& measures = task->spec().aspects;
   std::vector<double> rho;
   for (const std::vector<double>& series : ev.aspects) rho.push_back(pearson(ev.rewards, series));
   double mean_rho = rho.empty() ? 0 : std::accumulate(rho.begin(), rho.end(), 0.0) / static_cast<double>(rho.size());
-  for (std::size_t k = 0; k < measures.size(); ++k) {
+  for (std::size_t k = 0; k < rho.size(); ++k) {
     aspect_scores[measures[k].label] = std::clamp(0.5 + 2 * (rho[k] - mean_rho), 0.0, 1.0);
   }
   write(fs::path(a.out) / "policy.pt", "fake policy\n");
   write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
-  json result{{"status", "ok"}, {"env", a.env}, {"steps", a.steps}, {"seed", a.seed},
+  json result{{"status", "ok"}, {"env", task->name()}, {"steps", a.steps}, {"seed", a.seed},
               {"fitness", mode == "nan" ? json() : json(fit)},
               {"evaluation", {{"episodes", 4}, {"fitness", ev.fitness}, {"returns", ev.returns}, {"lengths", ev.lengths}}},
               {"component_stats", json::parse(eval.stats().to_json())},

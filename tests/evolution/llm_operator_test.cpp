@@ -39,7 +39,7 @@ struct OperatorFixture {
   RunConfig config;
   RunDb db = RunDb::create(dir + "/run.db", "");
   explicit OperatorFixture(const std::string& url) {
-    config.run.env = "pendulum";
+    config.run.task = "pendulum";
     config.op = OperatorKind::Llm;
     config.llm = fake_llm(url);
   }
@@ -241,13 +241,14 @@ TEST_CASE("eureka: the reflection is a conversation on the best program, asking 
 }
 
 TEST_CASE("prompts: every prompt renders for every environment, feedback mode and operation") {
-  std::string program(rv::envs::find_env("loop")->expert_program);
-  for (const rv::envs::EnvEntry& e : rv::envs::env_registry()) {
+  std::string program = rv::envs::find_builtin("loop")->expert_program();
+  for (const auto& task : rv::envs::builtin_tasks()) {
+    const rv::envs::Task& e = *task;
     for (FeedbackMode m : {FeedbackMode::Auto, FeedbackMode::Human}) {
-      std::string sys = system_prompt(std::string(e.name), m);
+      std::string sys = system_prompt(e.name(), m);
       CHECK(sys.find("{{") == std::string::npos);
       CHECK(sys.find("`sum(v)`") == std::string::npos);  // the card is plain text
-      CHECK(sys.find(std::string(e.task.title)) != std::string::npos);
+      CHECK(sys.find(e.info().title) != std::string::npos);
       for (OperationKind k : {OperationKind::Init, OperationKind::Mutation, OperationKind::Crossover,
                               OperationKind::Reflection}) {
         OperatorRequest r{k, 1, 0, 0, {{1, program, 0.8, "Needs improvement: smooth steering.", ""},

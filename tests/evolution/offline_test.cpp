@@ -24,9 +24,10 @@ bool checks(const std::string& text) {
 }  // namespace
 
 TEST_CASE("offline operator: initialisation, mutation and crossover always give programs that check") {
-  for (const rv::envs::EnvEntry& e : rv::envs::env_registry()) {
-    CAPTURE(e.name);
-    OfflineOperator op(std::string(e.name), {});
+  for (const auto& task : rv::envs::builtin_tasks()) {
+    const rv::envs::Task& e = *task;
+    CAPTURE(e.name());
+    OfflineOperator op(e.name(), {});
     std::vector<std::string> pool;
     for (int slot = 0; slot < 12; ++slot) {
       Proposal p = op.propose({OperationKind::Init, 0, slot, 0, {}, 1000u + static_cast<uint64_t>(slot)});
@@ -50,7 +51,7 @@ TEST_CASE("offline operator: initialisation, mutation and crossover always give 
       ++kinds[p.op];
       if (k % 10 == 0) pool.push_back(p.program);
     }
-    if (e.name == "loop" || e.name == "driving") {
+    if (e.name() == "loop" || e.name() == "driving") {
       for (const char* kind : {"mutation:perturb-constant", "mutation:swap-transform", "mutation:add-term",
                                "mutation:drop-term", "mutation:rescale", "crossover"}) {
         CHECK_MESSAGE(kinds[kind] > 0, kind);
@@ -61,7 +62,7 @@ TEST_CASE("offline operator: initialisation, mutation and crossover always give 
 
 TEST_CASE("offline operator: deterministic for a seed") {
   OfflineOperator op("pendulum", {});
-  std::string expert(rv::envs::find_env("pendulum")->expert_program);
+  std::string expert = rv::envs::find_builtin("pendulum")->expert_program();
   OperatorRequest r{OperationKind::Mutation, 1, 0, 0, {{1, expert, 1.0, "", ""}}, 42};
   Proposal a = op.propose(r), b = op.propose(r);
   CHECK(a.program == b.program);

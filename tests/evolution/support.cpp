@@ -51,12 +51,12 @@ std::string temp_dir(const std::string& name) {
 }
 
 std::vector<std::string> fake_trainer_command() {
-  return {FAKE_TRAINER, "{program}", "--env", "{env}", "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}"};
+  return {FAKE_TRAINER, "{program}", "--task", "{task}", "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}"};
 }
 
 RunConfig fake_run_config(const std::string& env, int generations, int individuals) {
   RunConfig c;
-  c.run.env = env;
+  c.run.task = env;
   c.run.seed = 7;
   c.run.generations = generations;
   c.run.individuals = individuals;

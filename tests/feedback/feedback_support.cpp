@@ -11,7 +11,7 @@ namespace rv::evo::test {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> pendulum_aspects() { return envs::find_env("pendulum")->task.aspects; }
+std::vector<std::string> pendulum_aspects() { return envs::find_builtin("pendulum")->info().aspects; }
 
 namespace {
 
@@ -37,7 +37,7 @@ std::vector<int64_t> add_trained(RunDb& db, const std::string& dir, int g, int n
 
 TestRun make_test_run(const std::string& name, int individuals, int min_comparisons, RatingMethod rating) {
   RunConfig c;
-  c.run.env = "pendulum";
+  c.run.task = "pendulum";
   c.feedback.mode = FeedbackMode::Human;
   c.feedback.comparisons = min_comparisons;
   c.feedback.rating = rating;

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "envs/core/fitness.h"
+#include "envs/task/fitness_meter.h"
 #include "envs/registry.h"
 #include "rl/agent.h"
 #include "runtime/jit/compiled_reward.h"
@@ -40,9 +40,10 @@ long allocations_while_stepping(const std::string& env_name, const std::string& 
   test::Program p = test::program_from_file(program_file);
   CompiledReward reward = compile_reward(p.checked());
   RewardEvaluator evaluator(reward);
-  std::unique_ptr<envs::Env> env = envs::make_env(env_name);
-  std::unique_ptr<envs::FitnessMeter> meter = envs::make_fitness_meter(env_name);
-  TrainConfig c = env_name == "pendulum" ? test::quick_sac(0) : test::quick_dqn(0);
+  std::shared_ptr<const envs::Task> task = envs::load_task(env_name);
+  std::unique_ptr<envs::Env> env = task->make_env();
+  auto meter = std::make_unique<envs::FitnessMeter>(task->spec(), task->programs());
+  TrainConfig c = env->action_space().kind == envs::SpaceKind::Box ? test::quick_sac(0) : test::quick_dqn(0);
   std::unique_ptr<Agent> agent = make_agent(env->action_space(), env->observation_size(), c.sac, c.dqn, 1);
   std::vector<float> obs(env->observation_size()), next(obs.size());
   std::vector<double> action(env->action_space().action_size());

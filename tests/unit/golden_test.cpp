@@ -128,7 +128,7 @@ TEST_CASE("golden: schema/*.toml produce their .err") {
 TEST_CASE("every diagnostic code has a golden test") {
   std::set<std::string> tested;
   std::regex code("^(RV[0-9]{4})_");
-  for (const auto& dir : {"fail", "schema"}) {
+  for (const auto& dir : {"fail", "schema", "tasks"}) {
     for (const auto& entry : fs::directory_iterator(golden_dir() / dir)) {
       std::smatch m;
       std::string name = entry.path().filename().string();

@@ -31,7 +31,10 @@ std::string read_file(const std::filesystem::path& p) {
 std::vector<std::filesystem::path> valid_programs() {
   std::vector<std::filesystem::path> out;
   for (const auto& p : files_with_extension(source_dir() / "examples", ".rv")) {
-    if (p.parent_path().filename() != "invalid") out.push_back(p);  // invalid/: shows errors
+    // invalid/ shows errors; a task folder's programs are for its own schema
+    // (tests/env/task_golden_test.cpp checks those folders whole)
+    bool task_folder = std::filesystem::exists(p.parent_path() / "task.toml");
+    if (p.parent_path().filename() != "invalid" && !task_folder) out.push_back(p);
   }
   for (const auto& p : files_with_extension(golden_dir() / "pass", ".rv")) out.push_back(p);
   return out;

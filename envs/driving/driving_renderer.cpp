@@ -1,4 +1,6 @@
-#include "envs/render/driving_renderer.h"
+#include "envs/driving/driving_renderer.h"
+
+#include "envs/render/scene_renderer.h"
 
 #include <fmt/format.h>
 
@@ -137,3 +139,30 @@ void DrivingRenderer::render(const driving::DrivingEnv& env, int step, Frame& ou
 }
 
 }  // namespace rv::envs::render
+
+// The driving task folder's renderer, reached through the registry's list
+// (render.kind = "driving" in its task.toml, and its variants').
+namespace rv::envs {
+
+namespace {
+
+class DrivingScene final : public render::SceneRenderer {
+ public:
+  DrivingScene(int w, int h) : renderer_(w, h) {}
+  void draw(const Env& env, int step, render::Frame& out) override {
+    renderer_.render(static_cast<const driving::DrivingEnv&>(env), step, out);
+  }
+
+ private:
+  render::DrivingRenderer renderer_;
+};
+
+}  // namespace
+
+RendererCode driving_renderer_code() {
+  return {"driving", [](const Env&, int width, int height) -> std::unique_ptr<render::SceneRenderer> {
+            return std::make_unique<DrivingScene>(width, height);
+          }};
+}
+
+}  // namespace rv::envs

@@ -1,0 +1,10 @@
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <geom type="sphere"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor joint="nowhere"/>
+  </actuator>
+</mujoco>
