@@ -3,7 +3,7 @@ add_executable(bench_frontend bench_frontend.cpp)
 target_link_libraries(bench_frontend PRIVATE rv_compiler rv_envs)
 
 add_executable(bench_reward bench_reward.cpp handwritten_rewards.cpp handwritten_batch.cpp mvec_floor.cpp)
-target_link_libraries(bench_reward PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json)
+target_link_libraries(bench_reward PRIVATE rv_compiler rv_envs rv_environments rv_runtime nlohmann_json::nlohmann_json)
 target_include_directories(bench_reward PRIVATE "${PROJECT_SOURCE_DIR}")
 # The hand-written baseline is compiled as a careful engineer would: -O2, no fast-math.
 set_source_files_properties(handwritten_rewards.cpp PROPERTIES COMPILE_OPTIONS "-O2;-ffp-contract=off")

@@ -22,6 +22,8 @@
 #include "bench/mvec_floor.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/frontend.h"
+#include "envs/baseline_policy.h"
+#include "envs/registry.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
 #include "runtime/jit/compiled_reward.h"
@@ -67,23 +69,17 @@ rv::checked::Program checked(const std::string& name, const std::string& text,
   return std::move(*r.checked);
 }
 
-// 1024 plausible states of the environment (values as the simulators produce).
-std::vector<std::vector<double>> inputs(const rv::Schema& schema, std::mt19937_64& rng) {
+// 1024 states of the task as its simulator produces them: the variables
+// after each step of a random policy, episode after episode.
+std::vector<std::vector<double>> inputs(const rv::Schema& schema, uint64_t seed) {
+  std::unique_ptr<rv::envs::Env> env = rv::envs::make_env(schema.name);
+  rv::envs::Policy policy = rv::envs::make_baseline_policy("random", *env, seed);
+  if (env->variable_count() != schema.slot_count) fail(schema.name + ": the simulator's variables are not the schema's");
   std::vector<std::vector<double>> out;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int i = 0; i < 1024; ++i) {
-    std::vector<double> s(schema.slot_count);
-    for (double& x : s) x = u(rng) * 2.0 - 1.0;
-    if (schema.name == "driving") {
-      s[6] = u(rng) * 15.0;
-      s[7] = u(rng) < 0.1 ? 1.0 : 0.0;
-      s[8] = u(rng) * 3.0;
-    } else if (schema.name == "humanoid") {
-      s[0] = 0.8 + u(rng) * 1.4;
-    } else {
-      s[28] = u(rng) * 1.6;
-    }
-    out.push_back(std::move(s));
+  env->reset(seed);
+  for (uint64_t episode = 1; out.size() < 1024;) {
+    if (env->step(policy(env->observation())).done()) env->reset(seed + episode++);
+    out.emplace_back(env->variables().begin(), env->variables().end());
   }
   return out;
 }
@@ -324,7 +320,6 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--level") profile_level = argv[i + 1];
   }
   if (profile_rounds > 0) return compile_only(dir, profile_rounds, profile_level);
-  std::mt19937_64 rng(1);
   std::printf("### ns per call (one environment step)\n\n");
   std::printf("| reward | hand-written C++ -O2 | JIT O2 | JIT O0 | interpreter | Python/numpy | JIT O2 / C++ | Python / JIT O2 |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -332,7 +327,7 @@ int main(int argc, char** argv) {
   for (const Reward& rw : kRewards) {
     std::string text = read(dir + "/" + rw.file + ".rv");
     const rv::checked::Program p = checked(rw.file, text);
-    auto in = inputs(*rv::envs::builtin_schemas().find(p.env), rng);
+    auto in = inputs(*rv::envs::builtin_schemas().find(p.env), 1);
     rv::CompiledReward o2 = rv::compile_reward(p, {rv::OptLevel::O2});
     rv::CompiledReward o0 = rv::compile_reward(p, {rv::OptLevel::O0});
     rv::Interpreter interp(p);

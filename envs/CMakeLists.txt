@@ -83,6 +83,7 @@ add_library(rv_environments STATIC
   task/task_file.cpp
   task/task_programs.cpp
   task/fitness_meter.cpp
+  task/training_result.cpp
   baseline_policy.cpp
   mujoco/model.cpp
   mujoco/mujoco_env.cpp

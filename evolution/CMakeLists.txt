@@ -27,7 +27,6 @@ add_library(rv_evolution STATIC
   execute/slurm_script.cpp
   execute/slurm_probe.cpp
   execute/slurm_executor.cpp
-  execute/training_result.cpp
   algorithm/sampling.cpp
   algorithm/population.cpp
   operators/program_index.cpp

@@ -14,6 +14,7 @@
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
 #include "envs/task/fitness_meter.h"
+#include "envs/task/training_result.h"
 #include "rl/agent.h"
 #include "runtime/reward_evaluator.h"
 
@@ -133,7 +134,7 @@ class Run {
   bool try_resume();
   void save_checkpoint();
   json evaluate();
-  json result_json(const std::string& status, const std::string& error, const json& eval);
+  envs::TrainingResult result(const std::string& status, const std::string& error, const json& eval);
 };
 
 std::string fmt_gflops(double gflops) {
@@ -352,7 +353,7 @@ json Run::evaluate() {
           {"mean_fitness", envs::mean_fitness(fitness)}, {"trajectories", trajectories}, {"aspects", aspect_scores}};
 }
 
-json Run::result_json(const std::string& status, const std::string& error, const json& eval) {
+envs::TrainingResult Run::result(const std::string& status, const std::string& error, const json& eval) {
   double wall = seconds();
   json nonfinite = json::object();
   const std::vector<std::string>& names = reward_.output_names();
@@ -360,28 +361,34 @@ json Run::result_json(const std::string& status, const std::string& error, const
     const NonFiniteCounts& c = evaluator_.nonfinite_counts()[k];
     nonfinite[names[k]] = {{"nan", c.nan}, {"pos_inf", c.pos_inf}, {"neg_inf", c.neg_inf}};
   }
-  json r{{"status", status}, {"env", env_name_}, {"algorithm", agent_->name()}, {"steps", p_.step},
-         {"seed", cfg_.seed}, {"program", text_}, {"config", describe_config(cfg_)},
-         {"episodes", p_.episodes}, {"updates", agent_->updates()},
-         {"component_stats", json::parse(evaluator_.stats().to_json())},
-         {"nonfinite", {{"replacements", evaluator_.nonfinite_replacements() + p_.float_overflows},
-                        {"per_output", nonfinite}, {"float_overflows", p_.float_overflows}}},
-         {"training", {{"fitness_last10", mean_of(last10(p_.fitness))},
-                       {"program_return_last10", mean_of(last10(p_.program_returns))},
-                       {"env_return_last10", mean_of(last10(p_.env_returns))}}},
-         {"steps_per_second", wall > 0 ? static_cast<double>(p_.step) / wall : 0.0},
-         {"wall_seconds", wall}, {"blas_gflops", number(blas_gflops_)}, {"curve", "curve.csv"},
-         {"time_breakdown", {{"act", timing_.act}, {"env", timing_.env}, {"reward", timing_.reward},
-                             {"learn", timing_.learn}}}};
-  if (!error.empty()) r["error"] = error;
-  if (!warnings_.empty()) r["warnings"] = warnings_;
+  envs::TrainingResult r;
+  r.status = status, r.error = error, r.task = env_name_, r.steps = p_.step, r.seed = cfg_.seed;
+  r.component_stats = evaluator_.stats().to_json();
+  r.nonfinite_replacements = evaluator_.nonfinite_replacements() + p_.float_overflows;
+  r.steps_per_second = wall > 0 ? static_cast<double>(p_.step) / wall : 0.0;
+  r.wall_seconds = wall;
+  r.curve = "curve.csv";
+  r.details = {{"algorithm", agent_->name()}, {"program", text_}, {"config", describe_config(cfg_)},
+               {"episodes", p_.episodes}, {"updates", agent_->updates()},
+               {"training", {{"fitness_last10", mean_of(last10(p_.fitness))},
+                             {"program_return_last10", mean_of(last10(p_.program_returns))},
+                             {"env_return_last10", mean_of(last10(p_.env_returns))}}},
+               {"blas_gflops", number(blas_gflops_)},
+               {"time_breakdown", {{"act", timing_.act}, {"env", timing_.env}, {"reward", timing_.reward},
+                                   {"learn", timing_.learn}}}};
+  if (!warnings_.empty()) r.details["warnings"] = warnings_;
   if (!eval.is_null()) {
-    r["fitness"] = eval["mean_fitness"];
-    r["evaluation"] = eval;
-    r["trajectories"] = eval["trajectories"];
-    r["aspects"] = eval["aspects"];
-    r["policy"] = "policy.pt";
+    r.fitness = eval["mean_fitness"].get<double>();
+    r.episode_fitness = eval["fitness"].get<std::vector<double>>();
+    r.trajectories = eval["trajectories"].get<std::vector<std::string>>();
+    r.aspects = eval["aspects"].get<std::map<std::string, double>>();
+    r.policy = "policy.pt";
+    r.details["evaluation"] = eval;
   }
+  json j = envs::to_json(r);
+  j["nonfinite"]["per_output"] = nonfinite;
+  j["nonfinite"]["float_overflows"] = p_.float_overflows;
+  r.details = j;
   return r;
 }
 
@@ -405,13 +412,13 @@ TrainOutcome Run::execute() {
     evaluator_.stats().checkpoint();
     json eval = evaluate();
     agent_->save_policy((out_ / "policy.pt").string());
-    write_file_atomically(out_ / "result.json", result_json("ok", "", eval).dump(2));
+    envs::write_training_result(out_.string(), result("ok", "", eval));
     fs::remove_all(out_ / "checkpoint");
     outcome.ok = true;
     outcome.fitness = eval["mean_fitness"].get<double>();
   } catch (const std::exception& e) {
     outcome.error = e.what();
-    write_file_atomically(out_ / "result.json", result_json("failed", outcome.error, json()).dump(2));
+    envs::write_training_result(out_.string(), result("failed", outcome.error, json()));
   }
   return outcome;
 }
@@ -427,8 +434,10 @@ TrainOutcome train(const checked::Program& program, const std::string& program_t
   } catch (const std::exception& e) {  // before the run could start: still leave a result file
     try {
       fs::create_directories(out_dir);
-      write_file_atomically(fs::path(out_dir) / "result.json",
-                            json{{"status", "failed"}, {"error", e.what()}, {"program", program_text}}.dump(2));
+      envs::TrainingResult r;
+      r.status = "failed", r.error = e.what(), r.task = program.env, r.seed = config.seed;
+      r.details = {{"program", program_text}};
+      envs::write_training_result(out_dir, r);
     } catch (const std::exception&) {
     }
     return TrainOutcome{false, e.what(), 0, false};

@@ -45,13 +45,17 @@ add_executable(rv_env_tests
   env/trajectory_test.cpp
   env/render_test.cpp
   env/expert_program_test.cpp
-  env/task_golden_test.cpp)
+  env/task_golden_test.cpp
+  env/humanoid_mjcf_test.cpp
+  env/training_result_test.cpp)
 target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render rv_runtime rv_compiler doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_env_tests)
 add_test(NAME environments COMMAND rv_env_tests)
 add_test(NAME env_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/env_cli_test.sh" $<TARGET_FILE:revolvec>
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+add_test(NAME task_example COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/task_example_test.sh" $<TARGET_FILE:revolvec>
+         "${CMAKE_CURRENT_BINARY_DIR}/task_example_tmp" WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # Training: replay, targets, agents, the loop (rl_unit) and four learning
 # tests of a minute or two each, separate so that ctest -j runs them side
@@ -101,7 +105,8 @@ add_executable(rv_evolution_tests
   evolution/run_test.cpp
   evolution/kill_test.cpp
   evolution/slurm_test.cpp
-  evolution/slurm_executor_test.cpp)
+  evolution/slurm_executor_test.cpp
+  evolution/external_task_test.cpp)
 target_link_libraries(rv_evolution_tests PRIVATE rv_evolution PkgConfig::HTTPLIB doctest::doctest)
 target_compile_definitions(rv_evolution_tests PRIVATE
   REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"

@@ -5,13 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
 #include "envs/render/trajectory_video.h"
 #include "evolution/algorithm/sampling.h"
-#include "evolution/execute/training_result.h"
+#include "envs/task/training_result.h"
 #include "evolution/feedback/human_feedback.h"
 #include "evolution/feedback/stats_text.h"
 
@@ -28,10 +27,8 @@ std::vector<Individual> trained(RunDb& db, int g) {
 }
 
 std::string stats_of(const Individual& i) {
-  if (i.result.empty()) return "";
-  auto j = nlohmann::json::parse(i.result, nullptr, false);
-  if (j.is_discarded() || !j.contains("component_stats")) return "";
-  return j["component_stats"].dump();
+  envs::ResultCheck r = envs::parse_training_result(i.result, i.train_dir);
+  return r.result ? r.result->component_stats : "";
 }
 
 // Copies a closed round's ratings into the individuals; the generation's
@@ -80,13 +77,8 @@ class AutoFeedback : public FeedbackProvider {
 
 // The aspect scores a training measured (result.json "aspects"), by label.
 std::map<std::string, double> aspect_scores(const Individual& i) {
-  std::map<std::string, double> out;
-  auto j = nlohmann::json::parse(i.result, nullptr, false);
-  if (j.is_discarded() || !j.contains("aspects") || !j["aspects"].is_object()) return out;
-  for (const auto& [label, v] : j["aspects"].items()) {
-    if (v.is_number()) out[label] = v.get<double>();
-  }
-  return out;
+  envs::ResultCheck r = envs::parse_training_result(i.result, i.train_dir);
+  return r.result ? r.result->aspects : std::map<std::string, double>{};
 }
 
 class SimulatedFeedback : public FeedbackProvider {
@@ -188,19 +180,27 @@ class HumanFeedback : public FeedbackProvider {
   std::string waiting_for() const override { return waiting_; }
 
  private:
+  // The judging page's videos of `i`: a trainer's own ready-made videos as
+  // they are, else revolvec's drawings of its evaluation trajectories.
   void render(const Individual& i) {
-    auto r = nlohmann::json::parse(i.result, nullptr, false);
-    if (r.is_discarded()) return;
+    envs::ResultCheck r = envs::parse_training_result(i.result, i.train_dir);
+    if (!r.result) return;
+    std::filesystem::path dir = std::filesystem::path(run_dir_) / "individuals" / std::to_string(i.id);
     int k = 0;
-    for (const auto& t : r.value("trajectories", nlohmann::json::array())) {
-      std::filesystem::path traj = std::filesystem::path(i.train_dir) / t.get<std::string>();
-      std::filesystem::path out = std::filesystem::path(run_dir_) / "individuals" / std::to_string(i.id) /
-                                  fmt::format("video_{}.webm", k++);
+    for (const std::string& video : r.result->videos) {
+      std::filesystem::path out = dir / fmt::format("video_{}.webm", k++);
+      std::error_code ec;
+      if (!std::filesystem::exists(out)) std::filesystem::copy_file(video, out, ec);
+      if (ec) fmt::print(stderr, "evolve: cannot copy {} for individual {}: {}\n", video, i.id, ec.message());
+    }
+    if (!r.result->videos.empty()) return;
+    for (const std::string& traj : r.result->trajectories) {
+      std::filesystem::path out = dir / fmt::format("video_{}.webm", k++);
       if (std::filesystem::exists(out)) continue;
       try {
-        envs::render::render_video(envs::load_trajectory(traj.string()), out.string(), {});
+        envs::render::render_video(envs::load_trajectory(traj), out.string(), {});
       } catch (const std::exception& e) {
-        fmt::print(stderr, "evolve: cannot render {} for individual {}: {}\n", traj.string(), i.id, e.what());
+        fmt::print(stderr, "evolve: cannot render {} for individual {}: {}\n", traj, i.id, e.what());
       }
     }
   }

@@ -12,7 +12,7 @@
 #include "envs/registry.h"
 #include "evolution/algorithm/population.h"
 #include "evolution/algorithm/sampling.h"
-#include "evolution/execute/training_result.h"
+#include "envs/task/training_result.h"
 
 namespace rv::evo {
 
@@ -108,10 +108,8 @@ Population population_before(RunDb& db, const RunConfig& c, int g) {
 
 ParentInfo EvolutionLoop::parent_info(int64_t id) const {
   Individual p = *db_.find(id);
-  std::string stats;
-  auto j = nlohmann::json::parse(p.result, nullptr, false);
-  if (!j.is_discarded() && j.contains("component_stats")) stats = j["component_stats"].dump();
-  return {p.id, p.program, p.fitness.value_or(0), p.feedback, stats};
+  envs::ResultCheck r = envs::parse_training_result(p.result, p.train_dir);
+  return {p.id, p.program, p.fitness.value_or(0), p.feedback, r.result ? r.result->component_stats : ""};
 }
 
 OperatorRequest EvolutionLoop::request_for(int g, int slot, int attempt, int& island) {
@@ -311,7 +309,7 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
   uint64_t seed = training_seed(c_.run.seed, ind.generation, ind.slot);
   std::string error;
   if (end.kind == EndKind::Exited && end.exit_code == 0) {
-    ResultCheck check = read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
+    envs::ResultCheck check = envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
     if (check.result) {
       ind.status = Status::Trained;
       ind.result = check.result->text;
@@ -326,7 +324,7 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
     error = "the training exited 0 but " + check.error;
   } else {
     error = fmt::format("the training {}", end.message);
-    ResultCheck check = read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
+    envs::ResultCheck check = envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
     if (!check.result && check.error.rfind("result.json says", 0) == 0) error += "; " + check.error;
   }
   error += log_tail((fs::path(ind.train_dir) / "train.log").string());

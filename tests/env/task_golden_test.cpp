@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "envs/registry.h"
+#include "envs/task/task_file.h"
+#include "tests/support/doc_section.h"
 
 namespace rv::envs {
 namespace {
@@ -84,6 +86,11 @@ TEST_CASE("golden: the task folders that ship check clean") {
     CHECK_MESSAGE(ok, render_task_diagnostics(diags, f.string()));
     CHECK(diags.empty());
   }
+}
+
+TEST_CASE("docs/tasks.md lists every task.toml key with its default") {
+  rv::test::check_doc_section(fs::path(REVOLVEC_SOURCE_DIR) / "docs" / "tasks.md", "task-keys",
+                              task_file_table().markdown(TaskSpec{}));
 }
 
 }  // namespace

@@ -45,6 +45,7 @@
 #include "envs/baseline_policy.h"
 #include "envs/core/trajectory.h"
 #include "envs/registry.h"
+#include "envs/task/training_result.h"
 #include "runtime/jit/compiled_reward.h"
 #include "runtime/reward_evaluator.h"
 
@@ -229,15 +230,17 @@ int run(const Args& a) {
   }
   write(fs::path(a.out) / "policy.pt", "fake policy\n");
   write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
-  json result{{"status", "ok"}, {"env", task->name()}, {"steps", a.steps}, {"seed", a.seed},
-              {"fitness", mode == "nan" ? json() : json(fit)},
-              {"evaluation", {{"episodes", 4}, {"fitness", ev.fitness}, {"returns", ev.returns}, {"lengths", ev.lengths}}},
-              {"component_stats", json::parse(eval.stats().to_json())},
-              {"nonfinite", {{"replacements", eval.nonfinite_replacements()}}},
-              {"steps_per_second", 1000.0}, {"wall_seconds", 0.1},
-              {"trajectories", {"eval_0.traj"}}, {"policy", "policy.pt"}, {"curve", "curve.csv"},
-              {"aspects", aspect_scores}};
-  write(fs::path(a.out) / "result.json", result.dump(2));
+  rv::envs::TrainingResult result;
+  result.task = task->name(), result.steps = a.steps, result.seed = a.seed;
+  result.fitness = mode == "nan" ? std::nan("") : fit;
+  result.episode_fitness = ev.fitness.get<std::vector<double>>();
+  result.component_stats = eval.stats().to_json();
+  result.nonfinite_replacements = eval.nonfinite_replacements();
+  result.steps_per_second = 1000.0, result.wall_seconds = 0.1;
+  result.trajectories = {"eval_0.traj"}, result.policy = "policy.pt", result.curve = "curve.csv";
+  for (const auto& [label, score] : aspect_scores.items()) result.aspects[label] = score.get<double>();
+  result.details["evaluation"] = {{"episodes", 4}, {"returns", ev.returns}, {"lengths", ev.lengths}};
+  rv::envs::write_training_result(a.out, result);
   return 0;
 }
 

@@ -6,7 +6,7 @@
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="0.01" integrator="RK4"/>
   <default>
-    <joint damping="1" armature="0.05"/>
+    <joint damping="1" armature="1"/>
     <geom contype="0" conaffinity="0" friction="1 0.1 0.1" rgba="0.7 0.7 0.1 1"/>
   </default>
   <worldbody>

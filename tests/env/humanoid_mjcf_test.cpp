@@ -1,0 +1,87 @@
+// The stress test of the generic MuJoCo task's variable mapping: the
+// built-in humanoid, written as a folder with no C++
+// (tests/data/tasks/humanoid_mjcf), steps exactly as the built-in does on
+// the same seed: the same variables, observation, Gymnasium-v4 reward,
+// termination and the same fitness, for still, gentle and out-of-bounds
+// actions. (Its truncation is task.toml's max_steps; a humanoid under these
+// open-loop actions falls long before step 1000.)
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "envs/registry.h"
+#include "envs/task/fitness_meter.h"
+
+namespace rv::envs {
+namespace {
+
+const std::string kFolder = std::string(REVOLVEC_SOURCE_DIR) + "/tests/data/tasks/humanoid_mjcf";
+
+// Some actions leave the box, so both must pass the raw action on alike.
+std::vector<double> gait(int step, double amplitude) {
+  std::vector<double> a(17);
+  for (int i = 0; i < 17; ++i) a[i] = amplitude * std::sin(0.25 * step + 0.7 * i);
+  return a;
+}
+
+bool same(std::span<const double> a, std::span<const double> b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+}
+
+struct Episode {
+  int steps = 0;
+  bool terminated = false, truncated = false;
+  double fitness = 0;
+};
+
+// Steps both until the built-in's episode ends; every step must agree.
+Episode step_alike(Env& builtin, Env& folder, uint64_t seed, double amplitude, int max_steps) {
+  const Task& b = *find_builtin("humanoid");
+  std::shared_ptr<const Task> f = load_task(kFolder);
+  FitnessMeter bm(b.spec(), b.programs()), fm(f->spec(), f->programs());
+  builtin.reset(seed), folder.reset(seed);
+  bm.begin_episode(), fm.begin_episode();
+  REQUIRE(same(builtin.variables(), folder.variables()));
+  REQUIRE(same(builtin.observation(), folder.observation()));
+  Episode e;
+  for (int t = 0; t < max_steps; ++t) {
+    std::vector<double> a = gait(t, amplitude);
+    StepResult rb = builtin.step(a), rf = folder.step(a);
+    CAPTURE(t);
+    REQUIRE(same(builtin.variables(), folder.variables()));
+    REQUIRE(same(builtin.observation(), folder.observation()));
+    REQUIRE(builtin.reward() == folder.reward());
+    REQUIRE(builtin.expert_reward() == folder.expert_reward());
+    REQUIRE(rb.terminated == rf.terminated);
+    REQUIRE(rb.truncated == rf.truncated);
+    bm.observe(builtin, rb), fm.observe(folder, rf);
+    e.steps = t + 1, e.terminated = rb.terminated, e.truncated = rb.truncated;
+    if (rb.done()) break;
+  }
+  CHECK(bm.episode_fitness() == fm.episode_fitness());
+  CHECK(bm.success() == fm.success());
+  e.fitness = bm.episode_fitness();
+  return e;
+}
+
+TEST_CASE("the humanoid as a task folder steps exactly as the built-in humanoid") {
+  std::unique_ptr<Env> builtin = make_env("humanoid");
+  std::unique_ptr<Env> folder = make_env(kFolder);
+  REQUIRE(folder->variable_count() == builtin->variable_count());
+  REQUIRE(folder->observation_size() == builtin->observation_size());
+  int falls = 0;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    for (double amplitude : {0.0, 0.3, 0.9}) {
+      CAPTURE(seed);
+      CAPTURE(amplitude);
+      Episode e = step_alike(*builtin, *folder, seed, amplitude, 1000);
+      falls += e.terminated;
+    }
+  }
+  CHECK(falls > 0);  // termination was exercised, not only the stepping
+}
+
+}  // namespace
+}  // namespace rv::envs
