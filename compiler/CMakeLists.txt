@@ -16,6 +16,7 @@ add_library(rv_compiler STATIC
   parse/build_ast.cpp
   schema/schema.cpp
   builtins/builtins.cpp
+  builtins/library_names.cpp
   checked/checked.cpp
   check/check_program.cpp
   check/check_expr.cpp

@@ -29,8 +29,14 @@ void run_stages(FrontendResult& r, const SchemaLibrary& schemas, const FrontendO
   r.syntax = parse_program(*r.source, r.diags);
   if (!r.syntax) return;
   if (options.dump) options.dump(Stage::Syntax, dump(*r.syntax));
-  if (!options.check || r.diags.has_errors()) return;
+  if (!options.check) return;
+  // Error productions (Python assignment, `return`, ...) leave a whole
+  // syntax tree, and a recovered parse what survived: check it too, so one
+  // Python habit does not hide every other mistake.
+  bool syntax_errors = r.diags.has_errors();
   CheckContext ctx = context_for(*r.syntax, schemas, options);
+  ctx.after_syntax_errors = syntax_errors;
+  ctx.unparsed_names = r.syntax->unparsed_names;
   if (options.env_override && !ctx.schema) {
     r.diags.error("RV1001", {}, "unknown environment `" + *options.env_override + "` (from --env)");
     r.io_error = true;
@@ -39,7 +45,7 @@ void run_stages(FrontendResult& r, const SchemaLibrary& schemas, const FrontendO
   r.checked = check_program(*r.syntax, ctx, r.diags);
   if (!r.checked) return;
   if (options.dump) options.dump(Stage::Checked, dump(*r.checked));
-  if (options.lint) lint_program(*r.checked, r.diags);
+  if (options.lint && !syntax_errors) lint_program(*r.checked, r.diags);
 }
 
 }  // namespace

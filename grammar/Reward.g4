@@ -23,7 +23,8 @@ param         : IDENT COLON typeName ;
 typeName      : dotted (LBRACKET length=(INT | NUMBER | IDENT)? RBRACKET)? ;  // checked later: only float[N] is valid
 
 block         : LBRACE statement* RBRACE ;
-statement     : (letStmt | componentStmt | totalStmt | ifStmt | assignStmt | returnStmt) SEMI? ;
+statement     : (letStmt | componentStmt | totalStmt | ifStmt | assignStmt | accumulateStmt | reservedStmt
+                 | returnStmt) SEMI? ;
 letStmt       : LET IDENT ASSIGN expr ;
 componentStmt : COMPONENT IDENT ASSIGN expr ;
 totalStmt     : TOTAL ASSIGN expr ;
@@ -31,7 +32,14 @@ ifStmt        : IF expr block elifClause* elseClause? ;
 elifClause    : (ELIF | ELSE IF) expr block ;
 elseClause    : ELSE block ;
 assignStmt    : IDENT ASSIGN expr ;                       // error production
-returnStmt    : RETURN expr? ;                            // error production
+accumulateStmt: (IDENT | TOTAL | REWARD) op=(PLUS_ASSIGN | MINUS_ASSIGN | STAR_ASSIGN | SLASH_ASSIGN) expr ;  // error production
+reservedStmt  : LET word=(REWARD | TOTAL | COMPONENT) ASSIGN expr  // error production: a keyword as a name
+              | word=REWARD ASSIGN expr
+              ;
+returnStmt    : RETURN (returnItem (COMMA returnItem)*)? ;  // error production
+returnItem    : expr | dictLiteral | word=(REWARD | TOTAL) ;
+dictLiteral   : LBRACE (dictEntry (COMMA dictEntry)* COMMA?)? RBRACE ;
+dictEntry     : key=(STRING | IDENT) COLON expr ;
 
 expr          : IF expr THEN expr (ELIF expr THEN expr)* ELSE expr   # ifExpr
               | orExpr (IF orExpr ELSE expr)?                        # plainExpr
@@ -49,9 +57,10 @@ unary         : (MINUS | PLUS) unary
               | power
               ;
 power         : postfix ((POW | CARET) unary)? ;
-postfix       : primary (LBRACKET subscript RBRACKET)* ;
+postfix       : primary (LBRACKET subscript (COMMA subscript)* RBRACKET)* ;  // more than one: checked later
 subscript     : expr                                      # indexSubscript
               | lo=expr? COLON hi=expr?                   # sliceSubscript
+              | ELLIPSIS                                  # ellipsisSubscript  // error production
               ;
 primary       : INT                                       # intLiteral
               | NUMBER                                    # floatLiteral
@@ -63,7 +72,8 @@ primary       : INT                                       # intLiteral
               | LBRACKET argList? RBRACKET                # vectorLiteral
               ;
 dotted        : IDENT (DOT IDENT)* ;
-argList       : expr (COMMA expr)* COMMA? ;
+argList       : argument (COMMA argument)* COMMA? ;
+argument      : (keyword=IDENT ASSIGN)? expr ;             // a keyword is an error production
 
 // ---------------------------------------------------------------- lexer
 
@@ -98,6 +108,11 @@ IDENT      : [a-zA-Z_] [a-zA-Z_0-9]* ;
 STRING     : '"' ~["\r\n]* '"' | '\'' ~['\r\n]* '\'' ;
 
 POW      : '**' ;
+PLUS_ASSIGN  : '+=' ;
+MINUS_ASSIGN : '-=' ;
+STAR_ASSIGN  : '*=' ;
+SLASH_ASSIGN : '/=' ;
+ELLIPSIS     : '...' ;
 DSLASH   : '//' ;
 LE       : '<=' ;
 GE       : '>=' ;

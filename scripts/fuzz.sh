@@ -14,6 +14,6 @@ fi
 cmake --build "$build" -j "$(nproc)"
 work="$build/corpus"
 mkdir -p "$work"
-seeds=("$root/fuzz/corpus/seeds" "$root/fuzz/corpus/regressions" "$root/examples" "$root/tests/golden/pass" "$root/tests/golden/fail")
+seeds=("$root/fuzz/corpus/seeds" "$root/fuzz/corpus/regressions" "$root/examples" "$root/tests/golden/pass" "$root/tests/golden/fail" "$root/tests/data/drafts")
 "$build/fuzz/fuzz_check" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/" "$work" "${seeds[@]}"

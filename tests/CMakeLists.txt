@@ -17,7 +17,8 @@ add_executable(rv_tests
   unit/paper_rewards_test.cpp
   unit/program_memory_test.cpp
   unit/object_compiler_test.cpp
-  unit/runtime_test.cpp)
+  unit/runtime_test.cpp
+  unit/drafts_test.cpp)
 target_link_libraries(rv_tests PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json doctest::doctest)
 target_compile_definitions(rv_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 revolvec_warnings(rv_tests)

@@ -28,6 +28,11 @@ struct CheckContext {
   std::vector<std::string> known_envs;
   // True when the schema was chosen with --schema/--env rather than by name.
   bool schema_overridden = false;
+  // The parser reported errors: the program is what survived them (some
+  // statements may be missing), so "defines no reward" would only repeat
+  // them, and the names of statements that did not parse are not unknown.
+  bool after_syntax_errors = false;
+  std::vector<std::string> unparsed_names;
 };
 
 // Components a program may define (the implicit total sums them in order).

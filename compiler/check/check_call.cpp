@@ -2,6 +2,7 @@
 // built-in table and typing its arguments by the table's shape rules.
 #include <fmt/format.h>
 
+#include "compiler/builtins/library_names.h"
 #include "compiler/check/checker.h"
 #include "compiler/support/text.h"
 
@@ -30,22 +31,41 @@ const char* python_hint(std::string_view name) {
 
 }  // namespace
 
+// A callee the built-ins do not have. The library table comes first, so a
+// numpy or torch function is answered with its equivalent or with why there
+// is none; a spelling is suggested only for what looks like a typo of a
+// built-in, never for a longer or shorter name that means something else.
 void Checker::unknown_function(const syntax::Call& c) {
   std::string name = c.callee;
   std::size_t dot = name.rfind('.');
   std::string last = dot == std::string::npos ? name : name.substr(dot + 1);
-  if (dot != std::string::npos && !find_builtins(last).empty()) {
-    diags_.error("RV1008", c.callee_span, "`" + name + "`: built-ins have no module prefix")
-        .suggest(last, "write `" + last + "(...)`");
+  const LibraryName* lib = find_library_name(name);
+  if (dot != std::string::npos && !find_builtins(last).empty() && !lib) {
+    Diagnostic& d = diags_.error("RV1008", c.callee_span, "`" + name + "`: built-ins have no module prefix");
+    if (name.rfind("torch.", 0) == 0 && (last == "std" || last == "var")) {  // the same name, another estimate
+      d.note("`" + last + "` here divides by N, as numpy's does; torch's divides by N - 1 unless told otherwise")
+          .help(last == "std" ? "for torch's value write `std(v) * sqrt(len(v) / (len(v) - 1))`, for numpy's `std(v)`"
+                              : "for torch's value write `var(v) * len(v) / (len(v) - 1)`, for numpy's `var(v)`");
+      return;
+    }
+    d.suggest(last, "write `" + last + "(...)`");
     return;
   }
   Diagnostic& d = diags_.error("RV1007", c.callee_span, "unknown function `" + name + "`");
+  if (lib && !lib->builtin.empty()) {
+    d.suggest(std::string(lib->builtin), "`" + last + "` is `" + std::string(lib->builtin) + "` here");
+    return;
+  }
+  if (lib) {
+    d.help(std::string(lib->how));
+    return;
+  }
   if (const char* hint = python_hint(last)) {
     d.help(hint);
     return;
   }
-  std::vector<std::string> near = nearest_names(last, builtin_names());
-  if (!near.empty()) {
+  std::vector<std::string> near = nearest_names(last, builtin_names(), 3, false);
+  if (!near.empty() && dot == std::string::npos) {
     d.suggest(near[0], "did you mean " + quoted_list(near) + "?");
   } else {
     d.help("`revolvec builtins` lists the functions; there are no user-defined functions");

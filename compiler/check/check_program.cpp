@@ -17,7 +17,9 @@ std::optional<checked::Program> check_program(const syntax::Program& program,
 namespace check_detail {
 
 Checker::Checker(const syntax::Program& program, const CheckContext& context, Diagnostics& diags)
-    : program_(program), context_(context), diags_(diags) {}
+    : program_(program), context_(context), diags_(diags) {
+  poisoned_.insert(context.unparsed_names.begin(), context.unparsed_names.end());
+}
 
 std::optional<checked::Program> Checker::run() {
   out_.name = program_.name;
@@ -387,6 +389,7 @@ void Checker::report_partial(const Definition& first, const std::string& name, b
 // ------------------------------------------------------------------ finish
 
 void Checker::finish() {
+  if (!writes_reward_ && context_.after_syntax_errors) return;
   if (!writes_reward_) {
     diags_.error("RV1012", program_.name_span, "reward `" + program_.name + "` defines no reward")
         .help("add a `component NAME = ...` or a `total = ...`");

@@ -75,6 +75,30 @@ components).)"},
      R"(There are no objects or attributes: `env.speed`, `self.x` and
 `obs.torso_z` are not values. Declare the variable as an input of the program,
 `reward r for driving(speed: float)`, and use its plain name.)"},
+    {"RV0111", E, "a batch dimension or several subscripts",
+     R"(A program sees the variables of one environment, so there is no batch
+dimension to slice: `x[:, 0:3]` and `x[..., 2]`, as a PyTorch reward batched
+over environments writes them, are `x[0:3]` and `x[2]` here. Vectors are
+one-dimensional and take one index or slice.)"},
+    {"RV0112", E, "keyword argument",
+     R"(Built-ins take their arguments by position, in the order `revolvec
+builtins` lists: `clip(x, 0.0, 1.0)`, not `clip(x, min=0.0, max=1.0)`.
+Reductions (`sum`, `mean`, `norm`, ...) always run over the whole vector,
+so `dim=` and `axis=` have nothing to choose: leave them out.)"},
+    {"RV0113", E, "keyword used as a name",
+     R"(`reward`, `total`, `component` and `let` are keywords. A Python reward
+often starts `reward = 0.0` and adds terms to it; here each term is a
+`component NAME = ...`, and the reward is their sum, or `total = ...` when it
+is something else.)"},
+    {"RV0114", E, "accumulation (`+=`, `-=`, `*=`, `/=`)",
+     R"(Names are defined once and never updated, so `r += x` has no meaning.
+A reward built up term by term is a list of components,
+
+    component speed = ...
+    component lane = -0.3 * min_pos ** 2
+
+whose sum is the reward; a value scaled in place is a new name,
+`let scaled = r * k`.)"},
     {"RV0110", E, "string literal",
      R"(There are no strings in reward programs. Python rewards often keep their
 terms in a dictionary (`reward_components["speed"] = ...`); here each term is
@@ -213,6 +237,11 @@ component into a `let`.)"},
     {"RV3005", W, "`let` never used",
      R"(A named value is defined but never used. Remove it, or use it (a
 temperature that is defined but not applied is a common mistake).)"},
+    {"RV3006", W, "no components",
+     R"(The program defines its reward with `total = ...` alone. It trains the
+same, but its per-component statistics, and so the feedback the LLM reads
+after training, are empty. Name the reward's terms with `component` and
+let the total sum them (or combine them in `total`).)"},
     // ------------------------------------------------------------ schemas
     {"RV4001", E, "schema is not valid TOML",
      R"(An environment schema file could not be parsed as TOML. The message gives

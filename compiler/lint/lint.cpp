@@ -39,6 +39,7 @@ class Linter {
     constant_components();
     ignored_components();
     unused_lets();
+    no_components();
   }
 
  private:
@@ -164,11 +165,24 @@ class Linter {
     }
   }
 
+  // A reward given by `total` alone: nothing for the statistics and the
+  // feedback to break down.
+  void no_components() {
+    if (!p_.components.empty() || !p_.total) return;
+    diags_.warning("RV3006", p_.total->span, "the reward has no components: its statistics and feedback will be empty")
+        .help("name its terms, `component NAME = ...`, and let the total sum them");
+  }
+
   void unused_lets() {
     for (std::size_t i = 0; i < p_.locals.size(); ++i) {
       const checked::Local& l = p_.locals[i];
-      if (l.kind == checked::LocalKind::Let && refs_[i] == 0 && !l.read_at_compile_time) {
-        diags_.warning("RV3005", l.span, "`" + l.name + "` is never used")
+      // A branch copy no select reads was a `let` on some branches of an
+      // `if` only, and never used (a use would not have checked).
+      bool let = l.kind == checked::LocalKind::Let || l.kind == checked::LocalKind::Branch;
+      if (let && refs_[i] == 0 && !l.read_at_compile_time) {
+        std::string name = l.name.substr(0, l.name.find('#'));
+        diags_.warning("RV3005", l.span, "`" + name + "` is never used" +
+                                             std::string(l.kind == checked::LocalKind::Branch ? " (inside an `if`)" : ""))
             .help("remove it, or use it");
       }
     }

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdlib>
 
+#include "compiler/builtins/library_names.h"
 #include "compiler/support/text.h"
 #include "compiler/syntax/printer.h"
 
@@ -242,7 +243,50 @@ class AstBuilder {
       /// totalStmt : TOTAL ASSIGN expr ;
       return TotalStmt{expr(t->expr())};
     }
+    if (RP::ReservedStmtContext* r = ctx->reservedStmt()) return reserved_stmt(r);
+    if (RP::AccumulateStmtContext* a = ctx->accumulateStmt()) return accumulate_stmt(a);
     return assign_stmt(ctx->assignStmt());
+  }
+
+  /// reservedStmt : LET word=(REWARD | TOTAL | COMPONENT) ASSIGN expr | word=REWARD ASSIGN expr ;
+  /// (error production: a keyword as a name). Kept as a `let` of a name no
+  /// program can use, so the rest is checked.
+  LetStmt reserved_stmt(RP::ReservedStmtContext* ctx) {
+    std::string word = ctx->word->getText();
+    SourceSpan at = token_span(ctx->word);
+    Diagnostic& d = diags_.error("RV0113", at, "`" + word + "` is a keyword, not a name");
+    if (word == "total" || word == "reward") {
+      d.help(ctx->LET() || word == "reward"
+                 ? "the reward is `total = ...` (or, without `total`, the sum of the components); a running "
+                   "sum is written as components: `component NAME = ...` for each term"
+                 : "write `total = ...`");
+    } else {
+      d.help("choose another name, such as `" + word + "_value`");
+    }
+    LetStmt let{word + "'", at, expr(ctx->expr())};
+    let.from_assignment = true;
+    return let;
+  }
+
+  /// accumulateStmt : (IDENT | TOTAL | REWARD) op=(+= | -= | *= | /=) expr ;  (error production)
+  // Kept as a `let` of a name no program can use, so its expression is
+  // still checked.
+  LetStmt accumulate_stmt(RP::AccumulateStmtContext* ctx) {
+    antlr4::Token* target = ctx->getStart();
+    std::string name = target->getText(), op = ctx->op->getText();
+    SourceSpan at = SourceSpan::cover(token_span(target), token_span(ctx->op));
+    Diagnostic& d = diags_.error("RV0114", at, "`" + name + " " + op + " ...`: names cannot be updated");
+    if (op == "+=" || op == "-=") {
+      d.help("a reward built up term by term is a list of components: `component NAME = " +
+             std::string(op == "-=" ? "-" : "") + "...` for each term; the total sums them");
+    } else {
+      d.help("define a new name for the result: `let " + (name == "total" ? std::string("scaled") : name + "_2") +
+             " = " + name + " " + op.substr(0, 1) + " ...`");
+    }
+    d.note("names are defined once and cannot be reassigned");
+    LetStmt let{name + op + std::to_string(target->getLine()), at, expr(ctx->expr())};
+    let.from_assignment = true;
+    return let;
   }
 
   /// assignStmt : IDENT ASSIGN expr ;   (error production)
@@ -258,10 +302,44 @@ class AstBuilder {
     return let;
   }
 
-  /// returnStmt : RETURN expr? ;   (error production)
+  /// returnStmt : RETURN (returnItem (COMMA returnItem)*)? ;   (error production)
+  /// returnItem : expr | dictLiteral | word=(REWARD | TOTAL) ;
+  /// dictLiteral : LBRACE (dictEntry (COMMA dictEntry)* COMMA?)? RBRACE ;
   void return_stmt(RP::ReturnStmtContext* ctx) {
-    diags_.error("RV0107", token_span(ctx->RETURN()->getSymbol()), "there is no `return`")
-        .help("define the reward with `total = ...`, or omit `total` to sum the components");
+    Diagnostic& d = diags_.error("RV0107", token_span(ctx->RETURN()->getSymbol()), "there is no `return`");
+    std::vector<std::string> lines;
+    std::optional<std::string> total;
+    for (RP::ReturnItemContext* item : ctx->returnItem()) {
+      if (RP::DictLiteralContext* dict = item->dictLiteral()) {
+        for (RP::DictEntryContext* e : dict->dictEntry()) {
+          std::string key = e->key->getText();
+          if (key.size() >= 2 && (key[0] == '"' || key[0] == '\'')) key = key.substr(1, key.size() - 2);
+          lines.push_back("component " + identifier_from(key) + " = " + print_expr(*expr(e->expr())));
+        }
+      } else if (!total && item->expr()) {
+        total = print_expr(*expr(item->expr()));
+      }
+    }
+    if (!lines.empty()) {
+      std::string text;
+      for (const std::string& l : lines) text += "\n    " + l;
+      d.help("the terms of a reward are its components; write them as" + text +
+             (total ? "\nand drop the returned total: without `total` the reward is their sum" : ""));
+    } else if (total && ctx->returnItem().size() > 1) {
+      d.help("write `total = " + *total + "`; the terms of the reward are its `component` statements");
+    } else if (total) {
+      d.help("write `total = " + *total + "`, or omit `total` to sum the components");
+    } else {
+      d.help("define the reward with `total = ...`, or omit `total` to sum the components");
+    }
+  }
+
+  // A dictionary key as a component name: `"lane keeping"` -> lane_keeping.
+  static std::string identifier_from(const std::string& key) {
+    std::string out;
+    for (char c : key) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "term_" + out;
+    return out;
   }
 
   /// ifStmt : IF expr block elifClause* elseClause? ;
@@ -435,23 +513,57 @@ class AstBuilder {
     return make(ctx_span(ctx), Binary{BinaryOp::Pow, std::move(base), std::move(exponent)});
   }
 
-  /// postfix : primary (LBRACKET subscript RBRACKET)* ;
-  /// subscript : expr # indexSubscript | lo=expr? COLON hi=expr? # sliceSubscript ;
+  /// postfix : primary (LBRACKET subscript (COMMA subscript)* RBRACKET)* ;
+  /// subscript : expr # indexSubscript | lo=expr? COLON hi=expr? # sliceSubscript | ELLIPSIS # ellipsisSubscript ;
   ExprPtr postfix(RP::PostfixContext* ctx) {
     ExprPtr acc = primary(rule_at<RP::PrimaryContext>(ctx, 0));
-    for (std::size_t i = 1; i + 2 < ctx->children.size(); i += 3) {  // [ subscript ]
-      SourceSpan span = SourceSpan::cover(acc->span, token_span(token_at(ctx, i + 2)));
-      auto* sub = rule_at<RP::SubscriptContext>(ctx, i + 1);
-      if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
-        ExprPtr lo = s->lo ? expr(s->lo) : nullptr;
-        ExprPtr hi = s->hi ? expr(s->hi) : nullptr;
-        acc = make(span, Slice{std::move(acc), std::move(lo), std::move(hi)});
-      } else {
-        auto* x = static_cast<RP::IndexSubscriptContext*>(sub);
-        acc = make(span, Index{std::move(acc), expr(x->expr())});
+    std::vector<RP::SubscriptContext*> group;
+    for (std::size_t i = 1; i < ctx->children.size(); ++i) {
+      if (auto* sub = dynamic_cast<RP::SubscriptContext*>(ctx->children[i])) {
+        group.push_back(sub);
+      } else if (token_at(ctx, i)->getType() == RP::RBRACKET) {
+        acc = subscripted(std::move(acc), group, token_at(ctx, i));
+        group.clear();
       }
     }
     return acc;
+  }
+
+  // `base[s]`, or with several subscripts the one an environment's program
+  // means: a leading `:` or `...` is a batch dimension, which programs do not
+  // have (they see one environment), so it is reported and dropped.
+  ExprPtr subscripted(ExprPtr base, const std::vector<RP::SubscriptContext*>& subs, antlr4::Token* close) {
+    SourceSpan span = SourceSpan::cover(base->span, token_span(close));
+    std::size_t first = 0;
+    if (subs.size() > 1) {
+      bool batch = dynamic_cast<RP::EllipsisSubscriptContext*>(subs[0]) ||
+                   (dynamic_cast<RP::SliceSubscriptContext*>(subs[0]) &&
+                    !static_cast<RP::SliceSubscriptContext*>(subs[0])->lo &&
+                    !static_cast<RP::SliceSubscriptContext*>(subs[0])->hi);
+      std::string base_text = print_expr(*base);
+      if (batch) {
+        std::string rest = subs[1]->getText();
+        diags_.error("RV0111", ctx_span(subs[0]), "a program sees one environment: there is no batch dimension")
+            .suggest(base_text + "[" + rest + "]", "write `" + base_text + "[" + rest + "]`")
+            .note("the reward is evaluated for each environment on its own; batching is revolvec's job");
+        first = 1;
+      } else {
+        diags_.error("RV0111", ctx_span(subs[1]), "a subscript takes one index or slice")
+            .help("vectors are one-dimensional: write `" + base_text + "[" + subs[0]->getText() + "]`");
+      }
+    }
+    RP::SubscriptContext* sub = subs[first];
+    if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
+      ExprPtr lo = s->lo ? expr(s->lo) : nullptr;
+      ExprPtr hi = s->hi ? expr(s->hi) : nullptr;
+      return make(span, Slice{std::move(base), std::move(lo), std::move(hi)});
+    }
+    if (dynamic_cast<RP::EllipsisSubscriptContext*>(sub)) {
+      diags_.error("RV0111", ctx_span(sub), "`...` has no meaning here: a program sees one environment")
+          .help("index the vector itself, as `v[2]` or `v[0:3]`");
+      return make(span, ErrorExpr{});
+    }
+    return make(span, Index{std::move(base), expr(static_cast<RP::IndexSubscriptContext*>(sub)->expr())});
   }
 
   // The alternative is told by the first token: each starts differently.
@@ -542,18 +654,47 @@ class AstBuilder {
     }
     if (dotted->children.size() == 1) return make(span, Name{text});
     std::string last = token_at(dotted, dotted->children.size() - 1)->getText();
-    diags_.error("RV0109", span, "`" + text + "`: there is no attribute access")
-        .help("declare `" + last + "` as an input of the program and write `" + last + "`");
+    std::string first = token_at(dotted, 0)->getText();
+    Diagnostic& d = diags_.error("RV0109", span, "`" + text + "`: there is no attribute access");
+    if (const rv::LibraryName* lib = is_library_module(first) ? find_library_name(text) : nullptr) {
+      d.help(std::string(lib->how.empty() ? "write `" + std::string(lib->builtin) + "`" : std::string(lib->how)));
+    } else if (first == "self" || first == "env") {
+      d.note("a reward sees this step's variables only; it keeps no state between steps")
+          .help("if the task declares `" + last + "`, add it to the program's inputs and write `" + last + "`");
+    } else {
+      d.help("declare `" + last + "` as an input of the program and write `" + last + "`");
+    }
     return make(span, ErrorExpr{});
   }
 
-  /// argList : expr (COMMA expr)* COMMA? ;
+  /// argList : argument (COMMA argument)* COMMA? ;
+  /// argument : (keyword=IDENT ASSIGN)? expr ;
   std::vector<ExprPtr> args(RP::ArgListContext* ctx) {
     std::vector<ExprPtr> out;
-    for (std::size_t i = 0; i < ctx->children.size(); i += 2) {
-      out.push_back(expr(rule_at<RP::ExprContext>(ctx, i)));
+    for (RP::ArgumentContext* a : ctx->argument()) {
+      if (a->keyword && keyword_argument(a)) continue;  // dropped: the call is checked without it
+      out.push_back(expr(a->expr()));
     }
     return out;
+  }
+
+  // `f(x, dim=-1)`: built-ins take their arguments by position; a reduction
+  // always runs over the whole vector.
+  // True when the argument has no place here (`dim=`, `axis=`) and is dropped.
+  bool keyword_argument(RP::ArgumentContext* a) {
+    std::string k = a->keyword->getText();
+    SourceSpan at = SourceSpan::cover(token_span(a->keyword), token_span(a->ASSIGN()->getSymbol()));
+    Diagnostic& d = diags_.error("RV0112", at, "`" + k + "=`: built-ins take no keyword arguments");
+    if (k == "dim" || k == "axis" || k == "keepdim" || k == "keepdims") {
+      d.help("a program sees one environment, so reductions such as `sum`, `mean` and `norm` run over the "
+             "whole vector: leave `" + k + "` out");
+      return true;
+    } else if (k == "min" || k == "max" || k == "a_min" || k == "a_max" || k == "lo" || k == "hi") {
+      d.help("pass the bounds by position: `clip(x, lo, hi)`");
+    } else {
+      d.help("pass the value by position, in the order `revolvec builtins` lists");
+    }
+    return false;
   }
 
   // dotted : IDENT (DOT IDENT)* ; the tokens' text run together.

@@ -99,6 +99,7 @@ std::string token_name(const antlr4::dfa::Vocabulary& vocab, std::size_t type) {
     case antlr4::Token::EOF: return "end of file";
     case RP::IDENT: return "a name";
     case RP::INT: case RP::NUMBER: return "a number";
+    case RP::STRING: return "";  // an error production, never what a program should write
     default: break;
   }
   std::string lit = vocab.getLiteralName(type);
@@ -153,7 +154,7 @@ class ParserErrors : public antlr4::BaseErrorListener {
         continue;
       }
       std::string n = token_name(vocab, t);
-      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+      if (!n.empty() && std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
     }
     if (expression) names.insert(names.begin(), "an expression");
     if (names.empty() || names.size() > 6) return "";
@@ -165,17 +166,36 @@ class ParserErrors : public antlr4::BaseErrorListener {
     return out;
   }
 
+  // `name[` at the start of a statement: a dictionary or list being filled.
+  static bool after_statement_name(antlr4::Parser* parser, const antlr4::Token* found) {
+    antlr4::TokenStream* tokens = parser->getTokenStream();
+    for (ssize_t i = static_cast<ssize_t>(found->getTokenIndex()) - 1; i >= 0; --i) {
+      antlr4::Token* t = tokens->get(static_cast<std::size_t>(i));
+      if (t->getChannel() != antlr4::Token::DEFAULT_CHANNEL) continue;
+      if (t->getType() != RP::IDENT) return false;
+      for (ssize_t j = i - 1; j >= 0; --j) {
+        antlr4::Token* before = tokens->get(static_cast<std::size_t>(j));
+        if (before->getChannel() != antlr4::Token::DEFAULT_CHANNEL) continue;
+        return before->getLine() < t->getLine() || before->getType() == RP::LBRACE;
+      }
+      return false;
+    }
+    return false;
+  }
+
   static void add_help(Diagnostic& d, antlr4::Parser* parser, const antlr4::Token* found,
                        const std::vector<std::size_t>& expected) {
     std::size_t type = found->getType();
     std::string text = found->getText();
-    if (contains(expected, RP::REWARD) && (text == "def" || text == "import" || text == "from")) {
+    bool at_start = parser->getContext() && parser->getContext()->getRuleIndex() == RP::RuleProgram &&
+                    contains(expected, RP::REWARD) && !contains(expected, RP::RBRACE);
+    if (at_start && (text == "def" || text == "import" || text == "from")) {
       d.help("a program is `reward NAME for ENV(input: type, ...) { ... }`, not a Python function");
-    } else if (contains(expected, RP::REWARD)) {
+    } else if (at_start) {
       d.help("a program starts with `reward NAME for ENV(input: type, ...) {`");
     } else if (type == RP::COLON && contains(expected, RP::LBRACE)) {
       d.help("blocks are written with braces: `if cond { ... } else { ... }`");
-    } else if (type == RP::LBRACKET && contains(expected, RP::ASSIGN)) {
+    } else if (type == RP::LBRACKET && (contains(expected, RP::ASSIGN) || after_statement_name(parser, found))) {
       d.help("there are no dictionaries; define each reward term with `component NAME = ...`");
     } else if (type == RP::FOR) {
       d.help("there are no loops; use vector built-ins such as sum, mean, norm and dot");
@@ -186,7 +206,6 @@ class ParserErrors : public antlr4::BaseErrorListener {
     } else if (type == RP::IDENT && contains(expected, RP::RBRACE)) {
       d.help("statements start with `let`, `component`, `total` or `if`");
     }
-    (void)parser;
   }
 };
 
@@ -293,6 +312,258 @@ RP::ProgramContext* run_parser(RP& parser, antlr4::CommonTokenStream& tokens,
   return parser.program();
 }
 
+// ------------------------------------------------------------------ statement-by-statement recovery
+
+// When the whole program does not parse, it is parsed again one statement
+// at a time, so that one mistake does not hide the others: each statement
+// (a chunk of tokens, split where a new line starts a statement) is parsed
+// inside a copy of the program's header, its first error reported, and the
+// statements that parse are kept for the checker. Names that a broken
+// statement would define are remembered, so their uses do not cascade into
+// "unknown name" errors.
+struct Chunk {
+  std::size_t begin, end;  // indices into the token stream, [begin, end)
+};
+
+bool ends_expression(std::size_t type) {
+  switch (type) {
+    case RP::IDENT: case RP::INT: case RP::NUMBER: case RP::BAD_NUMBER: case RP::RPAREN: case RP::RBRACKET:
+    case RP::RBRACE: case RP::TRUE: case RP::FALSE: case RP::COLON: case RP::STRING:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool starts_statement(std::size_t type, std::size_t prev, std::size_t next) {
+  switch (type) {
+    case RP::IF: case RP::ELIF:
+      return true;
+    case RP::ELSE:
+      return prev != RP::RBRACE;
+    case RP::IDENT: case RP::TOTAL: case RP::REWARD:
+      return next == RP::ASSIGN || next == RP::PLUS_ASSIGN || next == RP::MINUS_ASSIGN ||
+             next == RP::STAR_ASSIGN || next == RP::SLASH_ASSIGN;
+    default:
+      return false;
+  }
+}
+
+// The default-channel tokens' indices.
+std::vector<std::size_t> visible(antlr4::CommonTokenStream& tokens) {
+  std::vector<std::size_t> out;
+  for (antlr4::Token* t : tokens.getTokens()) {
+    if (t->getChannel() == antlr4::Token::DEFAULT_CHANNEL) out.push_back(t->getTokenIndex());
+  }
+  return out;
+}
+
+// `if`, `elif` or `else` starting a line that ends with `:`.
+bool python_block(antlr4::CommonTokenStream& tokens, const std::vector<std::size_t>& v, std::size_t k, std::size_t to) {
+  std::size_t type = tokens.get(v[k])->getType();
+  if (type != RP::IF && type != RP::ELIF && type != RP::ELSE) return false;
+  std::size_t line = tokens.get(v[k])->getLine(), last = k;
+  while (last + 1 < to && tokens.get(v[last + 1])->getLine() == line) ++last;
+  return tokens.get(v[last])->getType() == RP::COLON;
+}
+
+// Splits the visible tokens `v[from, to)` into statements.
+std::vector<Chunk> split_statements(antlr4::CommonTokenStream& tokens, const std::vector<std::size_t>& v,
+                                    std::size_t from, std::size_t to) {
+  std::vector<Chunk> out;
+  int depth = 0;
+  std::size_t start = from;
+  for (std::size_t k = from; k < to; ++k) {
+    antlr4::Token* t = tokens.get(v[k]);
+    std::size_t type = t->getType();
+    // These never occur inside an expression: an unclosed bracket before
+    // them is a mistake of the statement before.
+    bool keyword = type == RP::LET || type == RP::COMPONENT || type == RP::RETURN || python_block(tokens, v, k, to);
+    if (k > start && (depth == 0 || keyword)) {
+      antlr4::Token* prev = tokens.get(v[k - 1]);
+      std::size_t next = k + 1 < to ? tokens.get(v[k + 1])->getType() : antlr4::Token::EOF;
+      if (t->getLine() > prev->getLine() &&
+          (keyword || (ends_expression(prev->getType()) && starts_statement(type, prev->getType(), next)))) {
+        out.push_back({v[start], v[k]});
+        start = k;
+        depth = 0;
+      }
+    }
+    if (type == RP::LPAREN || type == RP::LBRACKET || type == RP::LBRACE) ++depth;
+    if ((type == RP::RPAREN || type == RP::RBRACKET || type == RP::RBRACE) && depth > 0) --depth;
+  }
+  if (start < to) out.push_back({v[start], to < v.size() ? v[to] : tokens.size() - 1});
+  return out;
+}
+
+// The name a statement defines (`let x`, `component x`, `x = `), if any.
+std::string defined_name(antlr4::CommonTokenStream& tokens, const Chunk& c) {
+  std::vector<antlr4::Token*> t;
+  for (std::size_t i = c.begin; i < c.end && t.size() < 2; ++i) {
+    if (tokens.get(i)->getChannel() == antlr4::Token::DEFAULT_CHANNEL) t.push_back(tokens.get(i));
+  }
+  if (t.size() == 2 && (t[0]->getType() == RP::LET || t[0]->getType() == RP::COMPONENT) &&
+      t[1]->getType() == RP::IDENT) {
+    return t[1]->getText();
+  }
+  if (!t.empty() && t[0]->getType() == RP::IDENT) return t[0]->getText();
+  return "";
+}
+
+class ChunkParser {
+ public:
+  ChunkParser(antlr4::CommonTokenStream& tokens, std::size_t header_end, Diagnostics& diags)
+      : tokens_(tokens), header_end_(header_end), diags_(diags) {}
+
+  // Parses header + tokens [begin, end) + `}`; the program, or nullopt with
+  // the first syntax error reported.
+  std::optional<syntax::Program> parse(std::size_t begin, std::size_t end) { return parse_tokens(begin, end, {}); }
+
+  // `let NAME = tokens [begin, end)`, to check an expression on its own.
+  std::optional<syntax::Program> parse_condition(std::size_t begin, std::size_t end, const std::string& name) {
+    antlr4::Token* at = tokens_.get(begin);
+    std::vector<std::unique_ptr<antlr4::Token>> let;
+    let.push_back(synthetic(RP::LET, "let", at));
+    let.push_back(synthetic(RP::IDENT, name, at));
+    let.push_back(synthetic(RP::ASSIGN, "=", at));
+    return parse_tokens(begin, end, std::move(let));
+  }
+
+ private:
+  std::optional<syntax::Program> parse_tokens(std::size_t begin, std::size_t end,
+                                              std::vector<std::unique_ptr<antlr4::Token>> prefix) {
+    std::vector<std::unique_ptr<antlr4::Token>> list;
+    for (std::size_t i = 0; i <= header_end_; ++i) list.push_back(copy(tokens_.get(i)));
+    for (auto& t : prefix) list.push_back(std::move(t));
+    for (std::size_t i = begin; i < end; ++i) list.push_back(copy(tokens_.get(i)));
+    antlr4::Token* last = tokens_.get(end > 0 ? end - 1 : 0);
+    list.push_back(synthetic(RP::RBRACE, "}", last));
+    end_line_ = list.back()->getLine(), end_column_ = list.back()->getCharPositionInLine();
+    list.push_back(synthetic(antlr4::Token::EOF, "<EOF>", last));
+    antlr4::ListTokenSource source(std::move(list));
+    antlr4::CommonTokenStream stream(&source);
+    stream.fill();
+    RP parser(&stream);
+    Diagnostics local;
+    ParserErrors errors(local);
+    NestingGuard guard;
+    RP::ProgramContext* tree = run_parser(parser, stream, errors, guard);
+    if (errors.count > 0 || parser.getNumberOfSyntaxErrors() > 0) {
+      first_error(local);
+      return std::nullopt;
+    }
+    syntax::Program p = build_syntax_tree(tree, stream, local);
+    diags_.append(local);
+    return p;
+  }
+
+  antlr4::CommonTokenStream& tokens_;
+  std::size_t header_end_;
+  std::size_t end_line_ = 0, end_column_ = 0;  // where the synthetic `}` of the chunk being parsed is
+  Diagnostics& diags_;
+
+  static std::unique_ptr<antlr4::Token> copy(antlr4::Token* t) { return std::make_unique<antlr4::CommonToken>(t); }
+  static std::unique_ptr<antlr4::Token> synthetic(std::size_t type, const std::string& text, antlr4::Token* at) {
+    auto t = std::make_unique<antlr4::CommonToken>(at);  // keeps `at`'s source: error recovery reads it
+    t->setType(type);
+    t->setText(text);
+    t->setChannel(antlr4::Token::DEFAULT_CHANNEL);
+    t->setLine(at->getLine());
+    t->setCharPositionInLine(at->getCharPositionInLine() + at->getText().size());
+    return t;
+  }
+  // The chunk's first error; "expected `}`" refers to the synthetic end of
+  // the chunk, not to anything the writer should add, so it is left out.
+  void first_error(const Diagnostics& local) {
+    for (const Diagnostic& d : local.unsorted()) {
+      if (d.severity != Severity::Error) continue;
+      Diagnostics one;
+      Diagnostic& copy = one.error(d.code, d.span, d.message) = d;
+      const std::string end = "unexpected `}`";
+      if (d.span.line == end_line_ && d.span.column == end_column_ + 1 && copy.message.rfind(end, 0) == 0) {
+        copy.message = "the statement ends early" + copy.message.substr(end.size());
+      }
+      const std::string tail = "; expected `}`";
+      if (copy.message.size() > tail.size() && copy.message.compare(copy.message.size() - tail.size(), tail.size(), tail) == 0) {
+        copy.message.resize(copy.message.size() - tail.size());
+      }
+      diags_.append(one);
+      return;
+    }
+  }
+};
+
+// `if c:`, `elif c:` or `else:` on a line of its own: a Python block. Reported
+// as such, and the condition checked as the expression it is (as a `let` of a
+// name no program can use), so a mistake inside it is found too.
+bool python_block_header(antlr4::CommonTokenStream& tokens, const Chunk& c, Diagnostics& diags, ChunkParser& chunks,
+                         syntax::Program& program) {
+  std::vector<antlr4::Token*> t;
+  for (std::size_t i = c.begin; i < c.end; ++i) {
+    if (tokens.get(i)->getChannel() == antlr4::Token::DEFAULT_CHANNEL) t.push_back(tokens.get(i));
+  }
+  if (t.size() < 2 || t.back()->getType() != RP::COLON) return false;
+  std::size_t first = t[0]->getType();
+  if (first != RP::IF && first != RP::ELIF && first != RP::ELSE) return false;
+  antlr4::Token* colon = t.back();
+  diags.error("RV0101", at(colon->getLine(), colon->getCharPositionInLine()), "a Python block: `" +
+                                                                                   t[0]->getText() + " ...:`")
+      .help("blocks are written with braces: `if cond { ... } elif cond { ... } else { ... }`, and a value "
+            "that depends on a condition is often clearer as `if c then a else b`");
+  if (first == RP::ELSE || t.size() < 3) return true;
+  std::optional<syntax::Program> cond =
+      chunks.parse_condition(t[0]->getTokenIndex() + 1, colon->getTokenIndex(), "condition'" + std::to_string(t[0]->getLine()));
+  if (cond) {
+    for (syntax::Stmt& s : cond->body.statements) program.body.statements.push_back(std::move(s));
+  }
+  return true;
+}
+
+// The index of the header's `{` (the first at bracket depth 0), or nullopt.
+std::optional<std::size_t> header_brace(antlr4::CommonTokenStream& tokens, const std::vector<std::size_t>& v) {
+  int depth = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    std::size_t type = tokens.get(v[k])->getType();
+    if (type == RP::LPAREN) ++depth;
+    if (type == RP::RPAREN) --depth;
+    if (type == RP::LBRACE && depth == 0) return k;
+    if (type == RP::LET || type == RP::COMPONENT || type == RP::TOTAL) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// Re-parses a program that failed as a whole (see above). Returns a partial
+// program when its header parsed, else nullopt; either way every statement's
+// first error is in `diags`.
+std::optional<syntax::Program> parse_by_statements(antlr4::CommonTokenStream& tokens, Diagnostics& diags) {
+  std::vector<std::size_t> v = visible(tokens);  // the last is EOF
+  std::optional<std::size_t> brace = header_brace(tokens, v);
+  if (!brace) return std::nullopt;
+  ChunkParser chunks(tokens, v[*brace], diags);
+  std::optional<syntax::Program> program = chunks.parse(v[*brace] + 1, v[*brace] + 1);
+  if (!program) return std::nullopt;
+  std::size_t body_end = v.size() - 1;  // EOF
+  bool closed = body_end > *brace + 1 && tokens.get(v[body_end - 1])->getType() == RP::RBRACE;
+  if (closed) --body_end;
+  program->partial = true;
+  for (const Chunk& c : split_statements(tokens, v, *brace + 1, body_end)) {
+    if (diags.full()) break;
+    if (python_block_header(tokens, c, diags, chunks, *program)) continue;
+    std::optional<syntax::Program> one = chunks.parse(c.begin, c.end);
+    if (!one) {
+      if (std::string n = defined_name(tokens, c); !n.empty()) program->unparsed_names.push_back(n);
+      continue;
+    }
+    for (syntax::Stmt& s : one->body.statements) program->body.statements.push_back(std::move(s));
+  }
+  if (!closed) {
+    antlr4::Token* last = tokens.get(v[body_end > 0 ? body_end - 1 : 0]);
+    diags.error("RV0101", at(last->getLine(), last->getCharPositionInLine() + last->getText().size()),
+                "the program's closing `}` is missing");
+  }
+  return program;
+}
+
 bool only_comments(antlr4::CommonTokenStream& tokens) {
   for (antlr4::Token* t : tokens.getTokens()) {
     if (t->getChannel() == antlr4::Token::DEFAULT_CHANNEL && t->getType() != antlr4::Token::EOF)
@@ -334,7 +605,8 @@ std::optional<syntax::Program> parse_program(const SourceFile& source, Diagnosti
     return std::nullopt;
   }
   RP parser(&tokens);
-  ParserErrors parse_errors(diags);
+  Diagnostics first_attempt;  // replaced by the statement-by-statement report when that finds the errors
+  ParserErrors parse_errors(first_attempt);
   NestingGuard guard;
   RP::ProgramContext* tree = nullptr;
   try {
@@ -343,7 +615,20 @@ std::optional<syntax::Program> parse_program(const SourceFile& source, Diagnosti
     report_nesting(diags, e.span);
     return std::nullopt;
   }
-  if (parse_errors.count > 0 || parser.getNumberOfSyntaxErrors() > 0) return std::nullopt;
+  if (parse_errors.count > 0 || parser.getNumberOfSyntaxErrors() > 0) {
+    Diagnostics again;
+    try {
+      std::optional<syntax::Program> partial = parse_by_statements(tokens, again);
+      if (again.has_errors()) {  // else the recovery saw no error: keep the whole parse's report
+        diags.append(again);
+        return partial;
+      }
+    } catch (const NestingTooDeep&) {
+    } catch (const TreeTooDeep&) {
+    }
+    diags.append(first_attempt);
+    return std::nullopt;
+  }
   try {
     return build_syntax_tree(tree, tokens, diags);
   } catch (const TreeTooDeep& e) {

@@ -2,8 +2,11 @@
 // parses (fast SLL first, full LL only when SLL fails), turns ANTLR's error
 // callbacks into diagnostics with messages written for this language, guards
 // the parser's recursion with a nesting limit, and hands the parse tree to the
-// AST builder. Lexical or syntax errors stop here (no syntax tree), so later
-// stages never see a half-parsed program.
+// AST builder. A lexical error stops here (no syntax tree). A syntax
+// error makes the parser start again one statement at a time, reporting
+// each broken statement's first error; the statements that parse come back
+// as a partial program (Program::partial), which the checker still checks
+// so one Python habit does not hide every other mistake.
 #pragma once
 
 #include <optional>

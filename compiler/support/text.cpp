@@ -83,7 +83,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::vector<std::string> nearest_names(std::string_view name,
                                        const std::vector<std::string>& candidates,
-                                       std::size_t limit) {
+                                       std::size_t limit, bool containment) {
   struct Scored {
     std::size_t score;
     std::string name;
@@ -99,7 +99,7 @@ std::vector<std::string> nearest_names(std::string_view name,
       score = 0;
     } else if (std::size_t d = edit_distance(lname, lc); d <= threshold) {
       score = d;
-    } else if (lname.size() >= 3 && (lc.find(lname) != std::string::npos ||
+    } else if (containment && lname.size() >= 3 && (lc.find(lname) != std::string::npos ||
                                      lname.find(lc) != std::string::npos)) {
       score = threshold + 1;
     } else {

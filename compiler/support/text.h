@@ -22,10 +22,13 @@ std::size_t utf8_length(std::string_view text);
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // Up to `limit` candidates close to `name`, best first: case-insensitive
-// equality, then small edit distance, then shared prefix or containment.
+// equality, then small edit distance, then (when `containment`) one name
+// containing the other. Containment suits variables (`torso_height` for
+// `height`); for functions it suggests names that compute something else
+// (`norm` for `normalize`), so function lookups turn it off.
 std::vector<std::string> nearest_names(std::string_view name,
                                        const std::vector<std::string>& candidates,
-                                       std::size_t limit = 3);
+                                       std::size_t limit = 3, bool containment = true);
 
 // "`a`, `b` or `c`" (with `conjunction` as the last separator).
 std::string quoted_list(const std::vector<std::string>& items,

@@ -159,6 +159,10 @@ struct Program {
   std::vector<Param> params;
   Block body;
   std::vector<std::string> trailing_comments;  // after the closing brace
+  // Set when the parser recovered from syntax errors: the statements that
+  // did not parse are missing, and these are the names they would define.
+  bool partial = false;
+  std::vector<std::string> unparsed_names;
 };
 
 // The language's keywords (`let`, `if`, `true`, ...): not usable as names.

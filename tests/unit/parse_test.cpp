@@ -131,12 +131,16 @@ TEST_CASE("error productions give targeted diagnostics and keep checking") {
   CHECK(r.diags.sorted()[0].replacement == "if speed > 1.0 then 1.0 else 0.0");
 }
 
-TEST_CASE("syntax errors stop before the checker and report one error per line") {
-  FrontendResult r = check("reward r for driving(speed: float) {\n let a = (speed\n let b = speed *\n component c = nope\n}\n");
+TEST_CASE("after a syntax error each statement is parsed on its own, and what parsed is checked") {
+  FrontendResult r = check("reward r for driving(speed: float) {\n let a = (speed\n let b = speed *\n component c = nope\n"
+                           " component d = a + b\n}\n");
   CHECK_FALSE(r.checked);
-  std::vector<std::string> c = codes(r);
-  CHECK(c.size() == 2);
-  CHECK(std::all_of(c.begin(), c.end(), [](const std::string& x) { return x == "RV0101"; }));
+  // One error per broken statement, then the checker on the statements that
+  // parsed: `nope` is unknown, `a` and `b` (whose statements broke) are not.
+  CHECK(codes(r) == std::vector<std::string>{"RV0101", "RV0101", "RV1005"});
+  CHECK(r.syntax->partial);
+  CHECK(r.syntax->unparsed_names == std::vector<std::string>{"a", "b"});
+  CHECK(r.syntax->body.statements.size() == 2);
 }
 
 TEST_CASE("the token dump lists every token") {

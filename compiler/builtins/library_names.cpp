@@ -1,0 +1,95 @@
+#include "compiler/builtins/library_names.h"
+
+#include <array>
+
+namespace rv {
+
+namespace {
+
+constexpr LibraryName kNames[] = {
+    // the same computation under another name
+    {"clamp", "clip", ""},
+    {"maximum", "max", ""},
+    {"minimum", "min", ""},
+    {"fmax", "max", ""},
+    {"fmin", "min", ""},
+    {"absolute", "abs", ""},
+    {"fabs", "abs", ""},
+    {"arctan2", "atan2", ""},
+    {"arccos", "acos", ""},
+    {"arcsin", "asin", ""},
+    {"arctan", "atan", ""},
+    {"power", "pow", ""},
+    {"amax", "max", ""},
+    {"amin", "min", ""},
+    {"float32", "float", ""},
+    {"float64", "float", ""},
+    // the same meaning, written differently
+    {"square", "", "write `x ** 2`"},
+    {"normalize", "", "a unit vector is `v / norm(v)` (guard against a zero vector: `v / max(norm(v), 1e-8)`)"},
+    {"cosine_similarity", "", "write `dot(a, b) / (norm(a) * norm(b))`"},
+    {"mse_loss", "", "write `mean((a - b) ** 2)`"},
+    {"l1_loss", "", "write `mean(abs(a - b))`"},
+    {"where", "", "use a conditional: `if c then a else b` (for each element, write the elements out)"},
+    {"select", "", "use a conditional: `if c then a else b`"},
+    {"logical_and", "", "write `a and b`"},
+    {"logical_or", "", "write `a or b`"},
+    {"logical_not", "", "write `not a`"},
+    {"isnan", "", "a value is NaN when `x != x`"},
+    {"exp2", "", "write `pow(2.0, x)`"},
+    {"cdist", "", "the distance between two points is `norm(a - b)`; for several, one `norm` per pair"},
+    {"dist", "", "the distance between two points is `norm(a - b)`"},
+    {"pairwise_distance", "", "the distance between two points is `norm(a - b)`"},
+    {"diff", "", "differences of neighbours are shifted slices: `v[1:4] - v[0:3]` for a float[4]"},
+    {"array", "", "vectors are written `[a, b, c]`; inputs already have their declared types"},
+    {"asarray", "", "vectors are written `[a, b, c]`; inputs already have their declared types"},
+    {"tensor", "", "vectors are written `[a, b, c]`; inputs already have their declared types"},
+    {"zeros", "", "a scalar broadcasts: write `0.0` where a vector of zeros would go"},
+    {"zeros_like", "", "a scalar broadcasts: write `0.0` where a vector of zeros would go"},
+    {"ones_like", "", "a scalar broadcasts: write `1.0` where a vector of ones would go"},
+    {"average", "", "write `mean(v)`"},
+    {"pi", "", "write the number: `3.141592653589793`"},
+    {"e", "", "write `exp(1.0)`"},
+    {"inf", "", "there is no infinity literal; a large bound such as `1e9` usually serves"},
+    // nothing to call
+    {"rand", "", "none: a reward is a deterministic function of the state, so there are no random numbers"},
+    {"randn", "", "none: a reward is a deterministic function of the state, so there are no random numbers"},
+    {"random", "", "none: a reward is a deterministic function of the state, so there are no random numbers"},
+    {"uniform", "", "none: a reward is a deterministic function of the state, so there are no random numbers"},
+    {"normal", "", "none: a reward is a deterministic function of the state, so there are no random numbers"},
+    {"percentile", "", "none: there are no order statistics; `min`, `max` and `mean` of a vector exist"},
+    {"quantile", "", "none: there are no order statistics; `min`, `max` and `mean` of a vector exist"},
+    {"median", "", "none: there are no order statistics; `min`, `max` and `mean` of a vector exist"},
+    {"sort", "", "none: there is no sorting; `min` and `max` of a vector exist"},
+    {"argmax", "", "none: there are no index results; `max(v)` gives the largest value"},
+    {"argmin", "", "none: there are no index results; `min(v)` gives the smallest value"},
+    {"cumsum", "", "none: there are no running sums; write the partial sums with slices, as `sum(v[0:3])`"},
+    {"cross", "", "none yet: write the cross product's three components out, `a[1] * b[2] - a[2] * b[1]`, ..."},
+    {"concatenate", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},
+    {"cat", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},
+    {"stack", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},
+    {"softmax", "", "none: there is no softmax over a vector; `exp(x) / sum(exp(x))` computes it"},
+    {"count_nonzero", "", "none: sum the conditions as numbers: `float(a > 0.0) + float(b > 0.0)`"},
+};
+
+constexpr std::array<std::string_view, 9> kModules = {"np", "numpy", "torch", "math", "F", "jnp", "jax", "scipy", "th"};
+
+}  // namespace
+
+bool is_library_module(std::string_view first_part) {
+  for (std::string_view m : kModules) {
+    if (m == first_part) return true;
+  }
+  return false;
+}
+
+const LibraryName* find_library_name(std::string_view callee) {
+  std::size_t dot = callee.rfind('.');
+  std::string_view last = dot == std::string_view::npos ? callee : callee.substr(dot + 1);
+  for (const LibraryName& n : kNames) {
+    if (n.name == last) return &n;
+  }
+  return nullptr;
+}
+
+}  // namespace rv
