@@ -66,6 +66,16 @@ const SchemaLibrary& task_schemas(const std::optional<std::string>& task, std::o
   return t->schemas();
 }
 
+const SchemaLibrary* task_schemas_or_report(const std::optional<std::string>& task,
+                                            std::optional<std::string>& env_override) {
+  try {
+    return &task_schemas(task, env_override);
+  } catch (const envs::TaskError& e) {
+    std::cerr << e.what();
+    return nullptr;
+  }
+}
+
 int run_check(const CheckArgs& args) {
   bool color = use_color(args.color, true);
   std::optional<Schema> override_schema;
@@ -76,13 +86,8 @@ int run_check(const CheckArgs& args) {
   FrontendOptions options;
   options.env_override = args.env;
   options.schema_override = override_schema ? &*override_schema : nullptr;
-  const SchemaLibrary* schemas = nullptr;
-  try {
-    schemas = &task_schemas(args.task, options.env_override);
-  } catch (const envs::TaskError& e) {
-    std::cerr << e.what();
-    return 2;
-  }
+  const SchemaLibrary* schemas = task_schemas_or_report(args.task, options.env_override);
+  if (!schemas) return 2;
   if (!args.dump.empty()) {
     options.dump = [&](Stage stage, const std::string& text) {
       for (const std::string& d : args.dump) {

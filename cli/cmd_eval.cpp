@@ -131,13 +131,8 @@ std::optional<int> check_for_eval(const std::string& file, const EvalArgs& args,
     }
     options.schema_override = &*override_schema;
   }
-  const SchemaLibrary* schemas = nullptr;
-  try {
-    schemas = &task_schemas(args.task, options.env_override);
-  } catch (const envs::TaskError& e) {
-    std::cerr << e.what();
-    return 2;
-  }
+  const SchemaLibrary* schemas = task_schemas_or_report(args.task, options.env_override);
+  if (!schemas) return 2;
   r = check_file(file, *schemas, options);
   if (r.ok()) return std::nullopt;
   std::cerr << render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, file,

@@ -61,14 +61,10 @@ int run_train(const TrainArgs& args) {
   if (args.seed) config.seed = *args.seed;
   if (args.threads) config.threads = *args.threads;
   FrontendOptions options;
-  const SchemaLibrary* schemas = nullptr;
-  try {  // --task NAME|DIR (or --env): the program is checked against that task
-    schemas = &task_schemas(config.env.empty() ? std::nullopt : std::optional<std::string>(config.env),
-                            options.env_override);
-  } catch (const envs::TaskError& e) {
-    std::cerr << e.what();
-    return 2;
-  }
+  // --task NAME|DIR (or --env): the program is checked against that task
+  const SchemaLibrary* schemas = task_schemas_or_report(
+      config.env.empty() ? std::nullopt : std::optional<std::string>(config.env), options.env_override);
+  if (!schemas) return 2;
   FrontendResult r = check_file(args.file, *schemas, options);
   if (!r.ok()) {
     std::cerr << render_text(r.diags.sorted(), r.source ? &*r.source : nullptr, args.file,

@@ -101,6 +101,9 @@ int run_replay(const std::string& path);
 // override); else the built-in ones. Throws envs::TaskError for a task
 // folder with problems (its diagnostics rendered).
 const SchemaLibrary& task_schemas(const std::optional<std::string>& task, std::optional<std::string>& env_override);
+// The same, printing the task folder's problems to stderr and returning null.
+const SchemaLibrary* task_schemas_or_report(const std::optional<std::string>& task,
+                                            std::optional<std::string>& env_override);
 
 // True when output to `stream` (stdout or stderr) should be coloured.
 bool use_color(ColorMode mode, bool to_stderr);

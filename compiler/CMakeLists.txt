@@ -21,6 +21,7 @@ add_library(rv_compiler STATIC
   check/check_program.cpp
   check/check_expr.cpp
   check/check_call.cpp
+  check/check_geometry.cpp
   lint/lint.cpp
   diff/program_diff.cpp
   generate/random_program.cpp

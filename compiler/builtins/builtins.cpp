@@ -14,6 +14,7 @@ constexpr std::string_view kTransform = "transforms";
 constexpr std::string_view kCombine = "combining";
 constexpr std::string_view kVector = "vectors";
 constexpr std::string_view kConvert = "conversions";
+constexpr std::string_view kGeometry = "geometry";
 
 // name, id, shape, arity, int_overload, transform, category, signature, doc
 constexpr Builtin kBuiltins[] = {
@@ -57,6 +58,12 @@ constexpr Builtin kBuiltins[] = {
     {"max", B::MaxOf, S::Reduction, 1, false, false, kVector, "max(v)", "largest element; NaN if any element is NaN"},
     {"dot", B::Dot, S::Dot, 2, false, false, kVector, "dot(a, b)", "sum(a * b) of two vectors of the same length"},
     {"len", B::Len, S::Len, 1, false, false, kVector, "len(v)", "number of elements, an int known at compile time"},
+    {"normalize", B::Normalize, S::Geometry, 1, false, false, kGeometry, "normalize(v)", "v / max(norm(v), 1e-12): the unit vector along v (a zero vector stays zero, as torch.nn.functional.normalize)"},
+    {"cross", B::Cross, S::Geometry, 2, false, false, kGeometry, "cross(a, b)", "the cross product of two float[3]"},
+    {"angle_between", B::AngleBetween, S::Geometry, 2, false, false, kGeometry, "angle_between(a, b)", "the angle between two float[N] in [0, pi]: acos(clip(dot(a, b) / (norm(a) * norm(b)), -1, 1)); pi/2 when either is zero"},
+    {"quat_conj", B::QuatConj, S::Geometry, 1, false, false, kGeometry, "quat_conj(q)", "the conjugate of a quaternion float[4] (w, x, y, z): (w, -x, -y, -z), the inverse rotation of a unit quaternion"},
+    {"quat_mul", B::QuatMul, S::Geometry, 2, false, false, kGeometry, "quat_mul(p, q)", "the Hamilton product of two quaternions (w, x, y, z): the rotation q, then p"},
+    {"quat_rotate", B::QuatRotate, S::Geometry, 2, false, false, kGeometry, "quat_rotate(q, v)", "the float[3] v rotated by the unit quaternion q (w, x, y, z), as MuJoCo's mju_rotVecQuat"},
     {"float", B::ToFloat, S::Convert, 1, false, false, kConvert, "float(x)", "x as a float; true is 1.0 and false is 0.0"},
     {"int", B::ToInt, S::Convert, 1, false, false, kConvert, "int(x)", "x truncated toward zero; saturates at the int range, NaN becomes 0"},
 };
@@ -83,11 +90,12 @@ std::vector<std::string> builtin_names() {
 
 namespace {
 
-constexpr std::string_view kCategories[] = {kTransform, kMath, kCombine, kVector, kConvert};
+constexpr std::string_view kCategories[] = {kTransform, kMath, kCombine, kVector, kGeometry, kConvert};
 
 std::string_view category_note(std::string_view category) {
   if (category == kVector) return "take float[N] and give a scalar";
   if (category == kConvert) return "take a scalar";
+  if (category == kGeometry) return "take vectors of the lengths given; quaternions are float[4] in (w, x, y, z) order, MuJoCo's";
   return "apply elementwise: to an int or float, or to each element of a float[N] "
          "(scalar arguments broadcast)";
 }

@@ -23,6 +23,8 @@ enum class BuiltinId : uint8_t {
   Sum, Mean, Prod, Std, Var, Norm, MinOf, MaxOf, Dot, Len,
   // conversions
   ToFloat, ToInt,
+  // geometry (lowered by the checker to the operations above)
+  Normalize, Cross, QuatConj, QuatMul, QuatRotate, AngleBetween,
 };
 
 enum class BuiltinShape : uint8_t {
@@ -31,6 +33,7 @@ enum class BuiltinShape : uint8_t {
   Dot,          // float[N], float[N] -> float
   Len,          // float[N] -> int, a compile-time constant
   Convert,      // scalar -> float or int
+  Geometry,     // vectors of stated lengths; the checker writes them out in the operations above
 };
 
 struct Builtin {

@@ -26,7 +26,7 @@ constexpr LibraryName kNames[] = {
     {"float64", "float", ""},
     // the same meaning, written differently
     {"square", "", "write `x ** 2`"},
-    {"normalize", "", "a unit vector is `v / norm(v)` (guard against a zero vector: `v / max(norm(v), 1e-8)`)"},
+    {"normalize", "normalize", ""},  // torch.nn.functional.normalize's defaults: p = 2, eps = 1e-12
     {"cosine_similarity", "", "write `dot(a, b) / (norm(a) * norm(b))`"},
     {"mse_loss", "", "write `mean((a - b) ** 2)`"},
     {"l1_loss", "", "write `mean(abs(a - b))`"},
@@ -64,7 +64,7 @@ constexpr LibraryName kNames[] = {
     {"argmax", "", "none: there are no index results; `max(v)` gives the largest value"},
     {"argmin", "", "none: there are no index results; `min(v)` gives the smallest value"},
     {"cumsum", "", "none: there are no running sums; write the partial sums with slices, as `sum(v[0:3])`"},
-    {"cross", "", "none yet: write the cross product's three components out, `a[1] * b[2] - a[2] * b[1]`, ..."},
+    {"cross", "cross", ""},
     {"concatenate", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},
     {"cat", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},
     {"stack", "", "none: write the elements in a vector literal, `[a[0], a[1], b[0]]`"},

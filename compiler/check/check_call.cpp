@@ -40,7 +40,7 @@ void Checker::unknown_function(const syntax::Call& c) {
   std::size_t dot = name.rfind('.');
   std::string last = dot == std::string::npos ? name : name.substr(dot + 1);
   const LibraryName* lib = find_library_name(name);
-  if (dot != std::string::npos && !find_builtins(last).empty() && !lib) {
+  if (dot != std::string::npos && !find_builtins(last).empty() && (!lib || lib->builtin == last)) {
     Diagnostic& d = diags_.error("RV1008", c.callee_span, "`" + name + "`: built-ins have no module prefix");
     if (name.rfind("torch.", 0) == 0 && (last == "std" || last == "var")) {  // the same name, another estimate
       d.note("`" + last + "` here divides by N, as numpy's does; torch's divides by N - 1 unless told otherwise")
@@ -105,6 +105,7 @@ ExprPtr Checker::apply(const Builtin& b, std::vector<ExprPtr> args, const syntax
   switch (b.shape) {
     case BuiltinShape::Elementwise: return elementwise(b, std::move(args), c, span);
     case BuiltinShape::Convert: return convert(b, std::move(args[0]), c, span);
+    case BuiltinShape::Geometry: return geometry(b, std::move(args), c, span);
     default: return vector_call(b, std::move(args), c, span);
   }
 }

@@ -124,6 +124,11 @@ class Checker {
   ExprPtr elementwise(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
                       SourceSpan span);
   ExprPtr convert(const Builtin& b, ExprPtr arg, const syntax::Call& c, SourceSpan span);
+  // check_geometry.cpp: the geometry built-ins, written out in element
+  // operations so that every engine runs them as it runs the rest.
+  ExprPtr geometry(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  bool geometry_lengths(const Builtin& b, const std::vector<ExprPtr>& args, const syntax::Call& c);
+  ExprPtr quat_rotate(const checked::Expr& q, const checked::Expr& v, SourceSpan span);
   ExprPtr vector_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
                       SourceSpan span);
 };

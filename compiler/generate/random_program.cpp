@@ -244,6 +244,9 @@ class Generator {
       case 6: {
         uint32_t n = vector_length();
         if (chance(0.2)) return call("dot", list(gen_vector(n, depth - 1), gen_vector(n, depth - 1)));
+        if (opt_.geometry && chance(0.1)) {
+          return call("angle_between", list(gen_vector(n, depth - 1), gen_vector(n, depth - 1)));
+        }
         return call(one_of(kReductions), list(gen_vector(n, depth - 1)));
       }
       case 7: return conditional(Type::float_(), depth);
@@ -351,8 +354,22 @@ class Generator {
     return node(std::move(lit));
   }
 
+  // A geometry built-in giving a float[n].
+  ExprPtr geometric_vector(uint32_t n, int depth) {
+    if (n == 3 && chance(0.5)) {
+      if (chance(0.5)) return call("cross", list(gen_vector(3, depth - 1), gen_vector(3, depth - 1)));
+      return call("quat_rotate", list(gen_vector(4, depth - 1), gen_vector(3, depth - 1)));
+    }
+    if (n == 4 && chance(0.5)) {
+      if (chance(0.5)) return call("quat_conj", list(gen_vector(4, depth - 1)));
+      return call("quat_mul", list(gen_vector(4, depth - 1), gen_vector(4, depth - 1)));
+    }
+    return call("normalize", list(gen_vector(n, depth - 1)));
+  }
+
   ExprPtr gen_vector(uint32_t n, int depth) {
     if (depth <= 0 || chance(0.3)) return vector_leaf(n);
+    if (opt_.geometry && chance(0.1)) return geometric_vector(n, depth);
     switch (pick(0, 5)) {
       case 0: case 1: {
         static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div,

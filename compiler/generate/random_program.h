@@ -33,6 +33,9 @@ struct GeneratorOptions {
   // code path handles itself, e.g. the batch entry's written-out exp.
   std::vector<std::string> unary_math;
   std::vector<std::string> binary_math;
+  // Draw the geometry built-ins too (normalize, cross, angle_between and
+  // the quaternion functions).
+  bool geometry = true;
 };
 
 syntax::Program random_program(const Schema& schema, uint64_t seed,

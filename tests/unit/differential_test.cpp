@@ -9,6 +9,8 @@
 // 300, for CI); docs/runtime.md gives the command of the long campaign.
 #include <doctest/doctest.h>
 
+#include <map>
+
 #include <cstdlib>
 
 #include "compiler/syntax/printer.h"
@@ -26,12 +28,20 @@ int program_count() {
   return env ? std::atoi(env) : 300;
 }
 
-TEST_CASE("the generator produces programs that check") {
+TEST_CASE("the generator produces programs that check, geometry built-ins among them") {
+  std::map<std::string, int> drawn;
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (uint64_t seed = 0; seed < 400; ++seed) {
       FrontendResult r = check_generated(schema, seed);
       REQUIRE_MESSAGE(r.ok(), schema.name << " seed " << seed << "\n" << r.source->text());
+      for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate("}) {
+        if (r.source->text().find(f) != std::string::npos) ++drawn[f];
+      }
     }
+  }
+  for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate("}) {
+    CAPTURE(f);
+    CHECK(drawn[f] > 0);  // so the engine comparisons below run it
   }
 }
 

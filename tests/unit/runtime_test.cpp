@@ -44,6 +44,29 @@ double eval(const std::string& expr, double speed = 0.0, double steps = 0.0) {
   return want[1];
 }
 
+TEST_CASE("geometry built-ins: hand-computed values, and quat_rotate as MuJoCo's mju_rotVecQuat") {
+  CHECK(eval("normalize([3.0, 4.0])[0]") == doctest::Approx(0.6));
+  CHECK(eval("sum(normalize([0.0, 0.0, 0.0]))") == 0.0);  // a zero vector stays zero
+  CHECK(eval("cross([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])[2]") == 1.0);
+  CHECK(eval("cross([1.0, 2.0, 3.0], [4.0, 5.0, 6.0])[0]") == -3.0);
+  CHECK(eval("cross([1.0, 2.0, 3.0], [4.0, 5.0, 6.0])[1]") == 6.0);
+  CHECK(eval("angle_between([1.0, 0.0], [0.0, 2.0])") == doctest::Approx(M_PI / 2));
+  CHECK(eval("angle_between([1.0, 1.0], [2.0, 2.0])") == doctest::Approx(0.0).epsilon(1e-7));
+  CHECK(eval("angle_between([1.0, 0.0], [-1.0, 0.0])") == doctest::Approx(M_PI));
+  CHECK(eval("quat_conj([0.5, 0.5, -0.5, 0.5])[2]") == 0.5);
+  // q * conj(q) is the identity rotation (1, 0, 0, 0) for a unit q.
+  const std::string q = "[0.32163376045133846, -0.53605626741889745, 0.75047877438645638, 0.21442250696755899]";
+  CHECK(eval("quat_mul(" + q + ", quat_conj(" + q + "))[0]") == doctest::Approx(1.0));
+  CHECK(eval("quat_mul(" + q + ", quat_conj(" + q + "))[3]") == doctest::Approx(0.0).scale(1.0));
+  // mju_rotVecQuat(v = (0.4, -1.2, 2.5), q) in MuJoCo 2.2 gives these.
+  const std::string v = "[0.4, -1.2, 2.5]";
+  CHECK(eval("quat_rotate(" + q + ", " + v + ")[0]") == doctest::Approx(1.6758620689655168).epsilon(1e-14));
+  CHECK(eval("quat_rotate(" + q + ", " + v + ")[1]") == doctest::Approx(1.0000000000000002).epsilon(1e-14));
+  CHECK(eval("quat_rotate(" + q + ", " + v + ")[2]") == doctest::Approx(-2.0103448275862075).epsilon(1e-14));
+  // Rotating back by the conjugate gives v again.
+  CHECK(eval("quat_rotate(quat_conj(" + q + "), quat_rotate(" + q + ", " + v + "))[2]") == doctest::Approx(2.5));
+}
+
 TEST_CASE("integer semantics: floor division, remainder, division by zero, overflow") {
   CHECK(eval("float(7 // 2)") == 3.0);
   CHECK(eval("float(-7 // 2)") == -4.0);
