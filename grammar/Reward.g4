@@ -59,7 +59,7 @@ unary         : (MINUS | PLUS) unary
 power         : postfix ((POW | CARET) unary)? ;
 postfix       : primary (LBRACKET subscript (COMMA subscript)* RBRACKET)* ;  // more than one: checked later
 subscript     : expr                                      # indexSubscript
-              | lo=expr? COLON hi=expr?                   # sliceSubscript
+              | lo=expr? COLON hi=expr? (COLON step=expr?)?  # sliceSubscript
               | ELLIPSIS                                  # ellipsisSubscript  // error production
               ;
 primary       : INT                                       # intLiteral

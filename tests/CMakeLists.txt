@@ -43,6 +43,7 @@ add_executable(rv_env_tests
   env/pendulum_test.cpp
   env/humanoid_test.cpp
   env/door_test.cpp
+  env/door_opener_test.cpp
   env/trajectory_test.cpp
   env/render_test.cpp
   env/expert_program_test.cpp

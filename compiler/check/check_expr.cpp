@@ -508,10 +508,22 @@ ExprPtr Checker::slice(const syntax::Slice& s, SourceSpan span) {
       return nullptr;
     }
   }
+  int64_t step = 1;
+  if (s.step) {
+    std::optional<int64_t> k = constant_index(*s.step, "a slice step");
+    if (!k) return nullptr;
+    if (*k <= 0) {
+      diags_.error("RV2007", s.step->span, fmt::format("a slice step must be positive; this is {}", *k))
+          .note("there are no reversed slices; write the elements out, as `[v[2], v[1], v[0]]`");
+      return nullptr;
+    }
+    step = *k;
+  }
   if (a >= b) {
     diags_.error("RV2012", span, fmt::format("the slice [{}:{}] selects no elements", a, b));
     return nullptr;
   }
+  if (step > 1) return strided(std::move(base), a, b, step, span);
   ExprPtr e = make_node(Op::Slice, Type::vector(static_cast<uint32_t>(b - a)), span,
                         one(std::move(base)));
   e->start = static_cast<uint32_t>(a);
@@ -541,6 +553,24 @@ ExprPtr Checker::vector_literal(const syntax::VectorLit& v, SourceSpan span) {
     if (e) elements.push_back(to_float(std::move(e)));
   }
   if (!ok) return nullptr;
+  Type t = Type::vector(static_cast<uint32_t>(elements.size()));
+  return make_node(Op::MakeVector, t, span, std::move(elements));
+}
+
+}  // namespace rv::check_detail
+
+namespace rv::check_detail {
+
+// `v[a:b:k]`: every k-th element from a up to b, written out as a vector of
+// element reads (the base computed once), so the engines need nothing new.
+ExprPtr Checker::strided(ExprPtr base, int64_t a, int64_t b, int64_t step, SourceSpan span) {
+  ExprPtr v = shared_operand(std::move(base));
+  std::vector<ExprPtr> elements;
+  for (int64_t k = a; k < b; k += step) {
+    ExprPtr e = make_node(Op::Index, Type::float_(), span, one(clone_leaf(*v)));
+    e->start = static_cast<uint32_t>(k);
+    elements.push_back(std::move(e));
+  }
   Type t = Type::vector(static_cast<uint32_t>(elements.size()));
   return make_node(Op::MakeVector, t, span, std::move(elements));
 }

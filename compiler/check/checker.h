@@ -110,6 +110,7 @@ class Checker {
   ExprPtr condition(const syntax::Expr& e, const char* what);
   ExprPtr index(const syntax::Index& x, SourceSpan span);
   ExprPtr slice(const syntax::Slice& s, SourceSpan span);
+  ExprPtr strided(ExprPtr base, int64_t a, int64_t b, int64_t step, SourceSpan span);
   ExprPtr vector_literal(const syntax::VectorLit& v, SourceSpan span);
   std::optional<int64_t> constant_index(const syntax::Expr& e, const char* what);
   std::optional<int64_t> const_int(const checked::Expr& e, int depth = 0) const;

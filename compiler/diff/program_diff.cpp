@@ -58,7 +58,7 @@ void collect_names(const Expr& e, std::set<std::string>& out) {
         if constexpr (std::is_same_v<T, Compare>) all(node.operands);
         if constexpr (std::is_same_v<T, Call>) all(node.args);
         if constexpr (std::is_same_v<T, Index>) { one(node.base); one(node.index); }
-        if constexpr (std::is_same_v<T, Slice>) { one(node.base); one(node.lo); one(node.hi); }
+        if constexpr (std::is_same_v<T, Slice>) { one(node.base); one(node.lo); one(node.hi); one(node.step); }
         if constexpr (std::is_same_v<T, Conditional>) {
           all(node.conditions);
           all(node.values);

@@ -323,8 +323,10 @@ class Generator {
     }
     for (const Var& v : scope_) {
       if (v.type.is_vector() && v.type.length > n && chance(0.5)) {
-        int64_t start = pick(0, static_cast<int>(v.type.length - n));
-        return node(Slice{name(v.name), int_lit(start), int_lit(start + n)});
+        int64_t step = opt_.geometry && v.type.length >= 2 * n && chance(0.3) ? 2 : 1;  // a strided slice
+        int64_t start = pick(0, static_cast<int>(v.type.length - (n - 1) * step - 1));
+        ExprPtr hi = int_lit(start + (n - 1) * step + 1);
+        return node(Slice{name(v.name), int_lit(start), std::move(hi), step > 1 ? int_lit(step) : nullptr});
       }
     }
     if (static_cast<int>(n) <= opt_.max_literal_vector) {

@@ -34,7 +34,7 @@ struct GeneratorOptions {
   std::vector<std::string> unary_math;
   std::vector<std::string> binary_math;
   // Draw the geometry built-ins too (normalize, cross, angle_between and
-  // the quaternion functions).
+  // the quaternion functions), and strided slices.
   bool geometry = true;
 };
 

@@ -556,7 +556,8 @@ class AstBuilder {
     if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
       ExprPtr lo = s->lo ? expr(s->lo) : nullptr;
       ExprPtr hi = s->hi ? expr(s->hi) : nullptr;
-      return make(span, Slice{std::move(base), std::move(lo), std::move(hi)});
+      ExprPtr step = s->step ? expr(s->step) : nullptr;
+      return make(span, Slice{std::move(base), std::move(lo), std::move(hi), std::move(step)});
     }
     if (dynamic_cast<RP::EllipsisSubscriptContext*>(sub)) {
       diags_.error("RV0111", ctx_span(sub), "`...` has no meaning here: a program sees one environment")

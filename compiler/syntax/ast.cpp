@@ -87,7 +87,7 @@ struct EqualNode {
     return equal_ptr(a.base, b.base) && equal_ptr(a.index, b.index);
   }
   bool operator()(const Slice& a, const Slice& b) const {
-    return equal_ptr(a.base, b.base) && equal_ptr(a.lo, b.lo) && equal_ptr(a.hi, b.hi);
+    return equal_ptr(a.base, b.base) && equal_ptr(a.lo, b.lo) && equal_ptr(a.hi, b.hi) && equal_ptr(a.step, b.step);
   }
   bool operator()(const Conditional& a, const Conditional& b) const {
     return equal_list(a.conditions, b.conditions) && equal_list(a.values, b.values) &&
@@ -224,7 +224,7 @@ class Dumper {
   static std::string head(const Call& c) { return "call " + c.callee; }
   static std::string head(const Index&) { return "index"; }
   static std::string head(const Slice& s) {
-    return std::string("slice") + (s.lo ? " lo" : "") + (s.hi ? " hi" : "");
+    return std::string("slice") + (s.lo ? " lo" : "") + (s.hi ? " hi" : "") + (s.step ? " step" : "");
   }
   static std::string head(const Conditional&) { return "conditional"; }
   static std::string head(const VectorLit& v) {
@@ -254,6 +254,7 @@ class Dumper {
     expr(*s.base, i);
     if (s.lo) expr(*s.lo, i);
     if (s.hi) expr(*s.hi, i);
+    if (s.step) expr(*s.step, i);
   }
   void children(const Conditional& c, int i) {
     for (std::size_t k = 0; k < c.conditions.size(); ++k) {
@@ -305,7 +306,7 @@ struct CloneNode {
   Node operator()(const Call& c) const { return Call{c.callee, c.callee_span, clone_list(c.args)}; }
   Node operator()(const Index& x) const { return Index{clone_ptr(x.base), clone_ptr(x.index)}; }
   Node operator()(const Slice& s) const {
-    return Slice{clone_ptr(s.base), clone_ptr(s.lo), clone_ptr(s.hi)};
+    return Slice{clone_ptr(s.base), clone_ptr(s.lo), clone_ptr(s.hi), clone_ptr(s.step)};
   }
   Node operator()(const Conditional& c) const {
     return Conditional{clone_list(c.conditions), clone_list(c.values), clone_ptr(c.otherwise)};

@@ -69,6 +69,7 @@ struct Index {
 };
 struct Slice {
   ExprPtr base, lo, hi;  // lo and hi may be null (`v[:3]`, `v[2:]`)
+  ExprPtr step;          // `v[0:9:3]`; null for every element
 };
 // `if c1 then v1 elif c2 then v2 else otherwise`
 struct Conditional {

@@ -122,6 +122,10 @@ class ExprPrinter {
     if (s.lo) print(*s.lo, kConditional);
     out += ':';
     if (s.hi) print(*s.hi, kConditional);
+    if (s.step) {
+      out += ':';
+      print(*s.step, kConditional);
+    }
     out += ']';
   }
 

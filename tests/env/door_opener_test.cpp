@@ -66,10 +66,7 @@ TEST_CASE("the scripted opener restarts on each reset and is deterministic") {
   Episode again = run(*other, make_baseline_policy("scripted", *other, 0), 22);
   CHECK(again.steps == second.steps);
   CHECK(again.actions == second.actions);
-  for (double a : second.actions) {
-    REQUIRE(a >= -1.0);
-    REQUIRE(a <= 1.0);
-  }
+  CHECK(std::all_of(second.actions.begin(), second.actions.end(), [](double a) { return a >= -1.0 && a <= 1.0; }));
 }
 
 }  // namespace

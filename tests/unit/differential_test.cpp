@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include <map>
+#include <regex>
 
 #include <cstdlib>
 
@@ -37,9 +38,11 @@ TEST_CASE("the generator produces programs that check, geometry built-ins among 
       for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate("}) {
         if (r.source->text().find(f) != std::string::npos) ++drawn[f];
       }
+      if (std::regex_search(r.source->text(), std::regex(R"(\[-?[0-9]+:-?[0-9]+:2\])"))) ++drawn["strided slice"];
     }
   }
-  for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate("}) {
+  for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate(",
+                        "strided slice"}) {
     CAPTURE(f);
     CHECK(drawn[f] > 0);  // so the engine comparisons below run it
   }
