@@ -369,6 +369,7 @@ envs::TrainingResult Run::result(const std::string& status, const std::string& e
   r.wall_seconds = wall;
   r.curve = "curve.csv";
   r.details = {{"algorithm", agent_->name()}, {"program", text_}, {"config", describe_config(cfg_)},
+               {"nonfinite", {{"per_output", nonfinite}, {"float_overflows", p_.float_overflows}}},
                {"episodes", p_.episodes}, {"updates", agent_->updates()},
                {"training", {{"fitness_last10", mean_of(last10(p_.fitness))},
                              {"program_return_last10", mean_of(last10(p_.program_returns))},
@@ -385,10 +386,6 @@ envs::TrainingResult Run::result(const std::string& status, const std::string& e
     r.policy = "policy.pt";
     r.details["evaluation"] = eval;
   }
-  json j = envs::to_json(r);
-  j["nonfinite"]["per_output"] = nonfinite;
-  j["nonfinite"]["float_overflows"] = p_.float_overflows;
-  r.details = j;
   return r;
 }
 

@@ -256,6 +256,7 @@ void mass_centre(const mjModel& m, const mjData& d, double out[3]) {
 void VariableFiller::fill(const mjModel& m, const mjData& d, std::span<const double> action,
                           const double mcv[3], std::span<double> out) const {
   double centre[3] = {0, 0, 0}, velocity[6];
+  int velocity_body = -1;  // the body `velocity` holds: its 6 values serve all its slots
   if (mass_centre_) mass_centre(m, d, centre);
   auto contact = [&](int pair) {
     const auto& [a, b] = contacts_[static_cast<std::size_t>(pair)];
@@ -283,7 +284,10 @@ void VariableFiller::fill(const mjModel& m, const mjData& d, std::span<const dou
       case Field::QfrcActuator: out[k] = d.qfrc_actuator[v.index]; break;
       case Field::BodyLinvel:
       case Field::BodyAngvel:
-        mj_objectVelocity(&m, &d, mjOBJ_BODY, v.index / 3, velocity, 0);
+        if (v.index / 3 != velocity_body) {
+          velocity_body = v.index / 3;
+          mj_objectVelocity(&m, &d, mjOBJ_BODY, velocity_body, velocity, 0);
+        }
         out[k] = velocity[(v.field == Field::BodyAngvel ? 0 : 3) + v.index % 3];
         break;
       case Field::Contact: out[k] = contact(v.index); break;

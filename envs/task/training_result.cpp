@@ -103,14 +103,17 @@ void write_training_result(const std::string& dir, const TrainingResult& r) {
   fs::rename(tmp, path);
 }
 
-ResultCheck parse_training_result(const std::string& text, const std::string& dir) {
+namespace {
+
+// `shown` names the file in the messages about its syntax.
+ResultCheck parse_as(const std::string& text, const std::string& dir, const std::string& shown) {
   json j;
   try {
     j = json::parse(text);
   } catch (const json::exception& e) {
-    return failure(fmt::format("result.json is not valid JSON: {}", e.what()));
+    return failure(fmt::format("{} is not valid JSON: {}", shown, e.what()));
   }
-  if (!j.is_object()) return failure("result.json is not a JSON object");
+  if (!j.is_object()) return failure(shown + " is not a JSON object");
   TrainingResult r;
   r.status = j.value("status", "");
   r.error = j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>() : "";
@@ -135,17 +138,20 @@ ResultCheck parse_training_result(const std::string& text, const std::string& di
   return {std::move(r), ""};
 }
 
+}  // namespace
+
+ResultCheck parse_training_result(const std::string& text, const std::string& dir) {
+  return parse_as(text, dir, "result.json");
+}
+
 ResultCheck read_training_result(const std::string& dir, const std::string& task, int64_t steps, uint64_t seed) {
   fs::path path = fs::path(dir) / "result.json";
   std::ifstream in(path, std::ios::binary);
   if (!in) return failure(fmt::format("no result file {}", path.string()));
   std::ostringstream buf;
   buf << in.rdbuf();
-  ResultCheck check = parse_training_result(buf.str(), dir);
-  if (!check.result) {
-    if (check.error.rfind("result.json is not", 0) == 0) check.error = path.string() + check.error.substr(11);
-    return check;
-  }
+  ResultCheck check = parse_as(buf.str(), dir, path.string());
+  if (!check.result) return check;
   const TrainingResult& r = *check.result;
   if (r.task != task) return failure(fmt::format("result.json is for task `{}`, expected `{}`", r.task, task));
   if (r.steps != steps || r.seed != seed) {

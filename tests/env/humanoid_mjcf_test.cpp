@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "envs/registry.h"
+#include "envs/mujoco/mujoco_env.h"
 #include "envs/task/fitness_meter.h"
 
 namespace rv::envs {
@@ -81,6 +82,31 @@ TEST_CASE("the humanoid as a task folder steps exactly as the built-in humanoid"
     }
   }
   CHECK(falls > 0);  // termination was exercised, not only the stepping
+}
+
+TEST_CASE("body velocities read as MuJoCo's mj_objectVelocity gives them, slot for slot") {
+  std::unique_ptr<Env> env = make_env(std::string(REVOLVEC_SOURCE_DIR) + "/tests/data/tasks/velocities");
+  const auto& mj_env = dynamic_cast<const mj::MujocoEnv&>(*env);
+  const mjModel& m = mj_env.model();
+  int bodies[2] = {mj_name2id(&m, mjOBJ_BODY, "upper_arm"), mj_name2id(&m, mjOBJ_BODY, "forearm")};
+  env->reset(5);
+  double moving = 0;
+  for (int t = 0; t < 20; ++t) {
+    std::vector<double> a = {std::sin(0.3 * t), std::cos(0.2 * t)};
+    env->step(a);
+    std::span<const double> v = env->variables();  // link_linvel (6), link_angvel (6), forearm_angvel (3), action
+    for (int k = 0; k < 2; ++k) {
+      double want[6];
+      mj_objectVelocity(&m, &mj_env.data(), mjOBJ_BODY, bodies[k], want, 0);
+      for (int i = 0; i < 3; ++i) {
+        CHECK(v[static_cast<std::size_t>(3 * k + i)] == want[3 + i]);      // linear
+        CHECK(v[static_cast<std::size_t>(6 + 3 * k + i)] == want[i]);      // angular
+        if (k == 1) CHECK(v[static_cast<std::size_t>(12 + i)] == want[i]);
+        moving += std::fabs(want[i]) + std::fabs(want[3 + i]);
+      }
+    }
+  }
+  CHECK(moving > 1.0);  // the links did move
 }
 
 }  // namespace
