@@ -48,7 +48,7 @@ add_executable(rv_env_tests
   env/render_test.cpp
   env/expert_program_test.cpp
   env/task_golden_test.cpp
-  env/humanoid_mjcf_test.cpp
+  env/mjcf_task_test.cpp
   env/training_result_test.cpp)
 target_link_libraries(rv_env_tests PRIVATE rv_environments rv_render rv_runtime rv_compiler doctest::doctest)
 target_compile_definitions(rv_env_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,10 +1,12 @@
-// The stress test of the generic MuJoCo task's variable mapping: the
-// built-in humanoid, written as a folder with no C++
+// The generic MuJoCo task's variable sources against MuJoCo itself. The
+// stress test: the built-in humanoid, written as a folder with no C++
 // (tests/data/tasks/humanoid_mjcf), steps exactly as the built-in does on
 // the same seed: the same variables, observation, Gymnasium-v4 reward,
 // termination and the same fitness, for still, gentle and out-of-bounds
 // actions. (Its truncation is task.toml's max_steps; a humanoid under these
-// open-loop actions falls long before step 1000.)
+// open-loop actions falls long before step 1000.) Then the sources the
+// humanoid does not use: body velocities, contact, sensors, time, body
+// orientation, and a keyframe as the initial state.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -107,6 +109,37 @@ TEST_CASE("body velocities read as MuJoCo's mj_objectVelocity gives them, slot f
     }
   }
   CHECK(moving > 1.0);  // the links did move
+}
+
+TEST_CASE("contact, sensor, time and body_quat sources, and a keyframe as the initial state") {
+  std::unique_ptr<Env> env = make_env(std::string(REVOLVEC_SOURCE_DIR) + "/tests/data/tasks/sources");
+  const auto& mj_env = dynamic_cast<const mj::MujocoEnv&>(*env);
+  const mjModel& m = mj_env.model();
+  const mjData& d = mj_env.data();
+  int box = mj_name2id(&m, mjOBJ_BODY, "box");
+  env->reset(1);
+  // Slots: touching, readings (4), spin_reading, clock, orientation (4), height, action.
+  std::span<const double> v = env->variables();
+  CHECK(v[11] == 0.2);  // height: the keyframe's qpos, not the model's
+  CHECK(d.qpos[1] == 0.3);
+  CHECK(v[0] == 0.0);   // in the air
+  const double w0 = v[7];
+  bool landed = false;
+  for (int t = 0; t < 150; ++t) {
+    env->step(std::vector<double>{1.0});
+    v = env->variables();
+    for (int k = 0; k < 4; ++k) CHECK(v[static_cast<std::size_t>(1 + k)] == d.sensordata[k]);
+    CHECK(v[5] == d.sensordata[3]);
+    CHECK(v[6] == d.time);
+    for (int k = 0; k < 4; ++k) CHECK(v[static_cast<std::size_t>(7 + k)] == d.xquat[4 * box + k]);
+    bool touching = false;
+    for (int c = 0; c < d.ncon; ++c) touching |= d.contact[c].geom1 != d.contact[c].geom2;
+    CHECK(v[0] == (touching ? 1.0 : 0.0));
+    landed |= v[0] == 1.0;
+  }
+  CHECK(landed);
+  CHECK(d.time == doctest::Approx(1.5));
+  CHECK(std::fabs(v[7] - w0) > 0.05);  // the motor turned the box: its orientation moved
 }
 
 }  // namespace
