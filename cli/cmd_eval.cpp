@@ -4,6 +4,8 @@
 // variable names (base variables or named slices) to numbers, bools, arrays
 // of numbers, or the strings "nan", "inf", "-inf" (JSON has no literals for
 // them). Variables the program reads must be present; the others are 0.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -40,6 +42,18 @@ double json_number(const nlohmann::json& v, const std::string& where) {
   throw UsageError(where + ": expected a number, a bool, \"nan\", \"inf\" or \"-inf\", got " + v.dump());
 }
 
+// A matrix given as rows ([[x, y, z], ...]) as its elements row after row;
+// anything else as it is.
+nlohmann::json flatten_rows(const nlohmann::json& value, const Type& type) {
+  if (!value.is_array() || value.size() != type.rows) return value;
+  nlohmann::json flat = nlohmann::json::array();
+  for (const nlohmann::json& row : value) {
+    if (!row.is_array() || row.size() != type.cols()) return value;
+    for (const nlohmann::json& x : row) flat.push_back(x);
+  }
+  return flat;
+}
+
 // Fills the slot array of `schema` from one JSON object.
 std::vector<double> slots_from_json(const nlohmann::json& obj, const Schema& schema,
                                     const checked::Program& program, const std::string& where) {
@@ -50,10 +64,12 @@ std::vector<double> slots_from_json(const nlohmann::json& obj, const Schema& sch
     if (!v) throw UsageError(where + ": `" + name + "` is not a variable of `" + schema.name + "`");
     std::string at = where + ", `" + name + "`";
     if (v->type.is_vector()) {
-      if (!value.is_array() || value.size() != v->type.length) {
-        throw UsageError(at + ": expected an array of " + std::to_string(v->type.length) + " numbers");
+      nlohmann::json flat = v->type.is_matrix() ? flatten_rows(value, v->type) : value;
+      if (!flat.is_array() || flat.size() != v->type.length) {
+        throw UsageError(at + ": expected an array of " + std::to_string(v->type.length) + " numbers" +
+                         (v->type.is_matrix() ? fmt::format(", or of {} rows of {}", v->type.rows, v->type.cols()) : ""));
       }
-      for (uint32_t i = 0; i < v->type.length; ++i) slots[v->slot + i] = json_number(value[i], at);
+      for (uint32_t i = 0; i < v->type.length; ++i) slots[v->slot + i] = json_number(flat[i], at);
     } else {
       slots[v->slot] = json_number(value, at);
     }

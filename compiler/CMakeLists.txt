@@ -22,6 +22,8 @@ add_library(rv_compiler STATIC
   check/check_expr.cpp
   check/check_call.cpp
   check/check_geometry.cpp
+  check/check_shape.cpp
+  check/check_array.cpp
   lint/lint.cpp
   diff/program_diff.cpp
   generate/random_program.cpp

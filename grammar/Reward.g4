@@ -20,7 +20,8 @@ grammar Reward;
 program       : REWARD name=IDENT FOR env=IDENT LPAREN paramList? RPAREN block EOF ;
 paramList     : param (COMMA param)* COMMA? ;
 param         : IDENT COLON typeName ;
-typeName      : dotted (LBRACKET length=(INT | NUMBER | IDENT)? RBRACKET)? ;  // checked later: only float[N] is valid
+typeName      : dotted (LBRACKET (length=typeLength (COMMA cols=typeLength)?)? RBRACKET)? ;  // checked later: float[N], float[N, M]
+typeLength    : INT | NUMBER | IDENT ;
 
 block         : LBRACE statement* RBRACE ;
 statement     : (letStmt | componentStmt | totalStmt | ifStmt | assignStmt | accumulateStmt | reservedStmt
@@ -57,7 +58,7 @@ unary         : (MINUS | PLUS) unary
               | power
               ;
 power         : postfix ((POW | CARET) unary)? ;
-postfix       : primary (LBRACKET subscript (COMMA subscript)* RBRACKET)* ;  // more than one: checked later
+postfix       : primary (LBRACKET subscript (COMMA subscript)* RBRACKET)* ;  // two for a matrix; checked later
 subscript     : expr                                      # indexSubscript
               | lo=expr? COLON hi=expr? (COLON step=expr?)?  # sliceSubscript
               | ELLIPSIS                                  # ellipsisSubscript  // error production
@@ -73,7 +74,7 @@ primary       : INT                                       # intLiteral
               ;
 dotted        : IDENT (DOT IDENT)* ;
 argList       : argument (COMMA argument)* COMMA? ;
-argument      : (keyword=IDENT ASSIGN)? expr ;             // a keyword is an error production
+argument      : (keyword=IDENT ASSIGN)? expr ;             // only `axis=` is valid; the others are error productions
 
 // ---------------------------------------------------------------- lexer
 

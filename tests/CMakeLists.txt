@@ -18,6 +18,7 @@ add_executable(rv_tests
   unit/program_memory_test.cpp
   unit/object_compiler_test.cpp
   unit/runtime_test.cpp
+  unit/arrays_test.cpp
   unit/drafts_test.cpp)
 target_link_libraries(rv_tests PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json doctest::doctest)
 target_compile_definitions(rv_tests PRIVATE REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -129,7 +130,9 @@ foreach(slurm_case evolve failures timeout resume misconfigured)
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh" ${slurm_case} $<TARGET_FILE:revolvec>
                    $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/slurm_${slurm_case}_tmp"
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(slurm_${slurm_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 900)
+  # One private cluster at a time: two starting together can draw the same free port.
+  set_tests_properties(slurm_${slurm_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 900
+                       RESOURCE_LOCK slurm_cluster)
 endforeach()
 
 # Human feedback (tests/feedback/): Elo and Bradley-Terry, the pair

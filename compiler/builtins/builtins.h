@@ -24,16 +24,20 @@ enum class BuiltinId : uint8_t {
   // conversions
   ToFloat, ToInt,
   // geometry (lowered by the checker to the operations above)
-  Normalize, Cross, QuatConj, QuatMul, QuatRotate, AngleBetween,
+  Normalize, Cross, QuatConj, QuatMul, QuatRotate, QuatToMatrix, Transform, AngleBetween,
+  // masks and arrays (lowered by the checker too)
+  Any, All, Count, Where, Argmin, Argmax, WithElement, Reshape, Flatten,
 };
 
 enum class BuiltinShape : uint8_t {
   Elementwise,  // numeric scalars or float[N]; scalars broadcast; float[N] if any arg is
-  Reduction,    // float[N] -> float
+  Reduction,    // float[N] -> float; float[N, M] -> float, or a vector with `axis=`
   Dot,          // float[N], float[N] -> float
   Len,          // float[N] -> int, a compile-time constant
   Convert,      // scalar -> float or int
   Geometry,     // vectors of stated lengths; the checker writes them out in the operations above
+  Mask,         // any, all, count of a mask; where(mask, a, b) (written out by the checker)
+  Array,        // argmin, argmax, with_element, reshape, flatten (written out by the checker)
 };
 
 struct Builtin {

@@ -19,7 +19,7 @@ std::string signatures(const std::vector<const Builtin*>& overloads) {
 // Help for common functions from Python and numpy that are not built-ins.
 const char* python_hint(std::string_view name) {
   if (name == "square") return "write `x ** 2`";
-  if (name == "where" || name == "select") return "use a conditional: `if c then a else b`";
+  if (name == "select") return "use a conditional: `if c then a else b`, or `where(m, a, b)` for masks";
   if (name == "bool") return "use a comparison, such as `x > 0.0`";
   if (name == "linalg") return "for a Euclidean length write `norm(v)`";
   if (name == "average") return "write `mean(v)`";
@@ -97,6 +97,11 @@ ExprPtr Checker::call(const syntax::Call& c, SourceSpan span) {
     return nullptr;
   }
   if (!ok) return nullptr;
+  if (!c.keywords.empty() && chosen->shape != BuiltinShape::Reduction) {
+    diags_.error("RV0112", c.keywords[0].span, fmt::format("`{}` takes no `axis=`", c.callee))
+        .help("`axis=` belongs to the reductions of a matrix: sum, mean, prod, std, var, norm, min and max");
+    return nullptr;
+  }
   return apply(*chosen, std::move(args), c, span);
 }
 
@@ -106,41 +111,49 @@ ExprPtr Checker::apply(const Builtin& b, std::vector<ExprPtr> args, const syntax
     case BuiltinShape::Elementwise: return elementwise(b, std::move(args), c, span);
     case BuiltinShape::Convert: return convert(b, std::move(args[0]), c, span);
     case BuiltinShape::Geometry: return geometry(b, std::move(args), c, span);
+    case BuiltinShape::Mask: return mask_call(b, std::move(args), c, span);
+    case BuiltinShape::Array: return array_call(b, std::move(args), c, span);
     default: return vector_call(b, std::move(args), c, span);
   }
 }
 
 ExprPtr Checker::elementwise(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
                              SourceSpan span) {
-  uint32_t length = 0;
+  std::optional<Type> shape;
   bool all_int = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const Type& t = args[i]->type;
     if (!t.is_numeric()) {
       diags_.error("RV2003", c.args[i]->span,
-                   fmt::format("`{}` takes numbers; argument {} is a bool", b.name, i + 1))
+                   fmt::format("`{}` takes numbers; argument {} is a {}", b.name, i + 1, to_string(t)))
           .help("convert with `float(...)`");
       return nullptr;
     }
     if (t.is_vector()) {
-      if (length != 0 && length != t.length) {
-        diags_.error("RV2006", span,
-                     fmt::format("arguments of `{}` are vectors of different lengths", b.name));
+      std::optional<Type> s = shape ? broadcast_shape(*shape, t) : t;
+      if (!s) {
+        Diagnostic& d = diags_.error("RV2006", span, shape->is_matrix() || t.is_matrix()
+                                                         ? fmt::format("arguments of `{}` have shapes that do not combine", b.name)
+                                                         : fmt::format("arguments of `{}` are vectors of different lengths", b.name));
+        if (shape->is_matrix() || t.is_matrix()) d.note(kShapeNote);
         return nullptr;
       }
-      length = t.length;
+      shape = s;
     }
     all_int &= t.kind == ScalarKind::Int;
   }
-  Type result = length ? Type::vector(length)
-                       : (all_int && b.int_overload ? Type::int_() : Type::float_());
-  for (ExprPtr& a : args) a = coerce(std::move(a), result);
+  Type result = shape ? *shape : (all_int && b.int_overload ? Type::int_() : Type::float_());
+  for (ExprPtr& a : args) a = shape ? broadcast_to(std::move(a), result) : coerce(std::move(a), result);
   ExprPtr e = make_node(Op::Call, result, span, std::move(args));
   e->builtin = b.id;
   return e;
 }
 
 ExprPtr Checker::convert(const Builtin& b, ExprPtr arg, const syntax::Call& c, SourceSpan span) {
+  if (arg->type.is_mask() && b.id == BuiltinId::ToFloat) {  // its elements are 1.0 and 0.0 already
+    arg->type = arg->type.as_mask(false);
+    return arg;
+  }
   if (arg->type.is_vector()) {
     diags_.error("RV2003", c.args[0]->span,
                  fmt::format("`{}` takes a scalar; this is a {}", b.name, to_string(arg->type)));
@@ -160,6 +173,17 @@ ExprPtr Checker::convert(const Builtin& b, ExprPtr arg, const syntax::Call& c, S
 ExprPtr Checker::vector_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
                              SourceSpan span) {
   for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i]->type.is_mask()) {
+      diags_.error("RV2003", c.args[i]->span,
+                   fmt::format("`{}` takes numbers; this is a {}", b.name, to_string(args[i]->type)))
+          .help("`count(m)` counts the true elements; `float(m)` gives them as 1.0 and 0.0");
+      return nullptr;
+    }
+    if (b.shape == BuiltinShape::Dot && args[i]->type.is_matrix()) {
+      diags_.error("RV2003", c.args[i]->span, "`dot` takes two float[N]; this is a " + to_string(args[i]->type))
+          .help("`sum(a * b, axis=1)` gives the dot product of each row of `a` with `b`");
+      return nullptr;
+    }
     if (!args[i]->type.is_vector()) {
       diags_.error("RV2003", c.args[i]->span,
                    fmt::format("`{}` takes a float[N]; {} is a {}", b.name,
@@ -171,9 +195,14 @@ ExprPtr Checker::vector_call(const Builtin& b, std::vector<ExprPtr> args, const 
       return nullptr;
     }
   }
+  if (!c.keywords.empty()) {
+    std::optional<uint32_t> axis = axis_of(b, *args[0], c);
+    if (!axis) return nullptr;
+    return reduce_axis(b, std::move(args[0]), *axis, span);
+  }
   if (b.shape == BuiltinShape::Len) {
     ExprPtr e = make_node(Op::Const, Type::int_(), span);
-    e->ivalue = args[0]->type.length;
+    e->ivalue = args[0]->type.is_matrix() ? args[0]->type.rows : args[0]->type.length;
     e->fvalue = static_cast<double>(e->ivalue);
     return e;
   }

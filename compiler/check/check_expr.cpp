@@ -73,7 +73,7 @@ ExprPtr coerce(ExprPtr e, Type target) {
 
 std::optional<Type> unify(Type a, Type b) {
   if (a == b) return a;
-  if (a.kind == ScalarKind::Bool || b.kind == ScalarKind::Bool) return std::nullopt;
+  if (a.kind == ScalarKind::Bool || b.kind == ScalarKind::Bool || a.mask || b.mask) return std::nullopt;
   if (a.is_vector() && b.is_vector()) return std::nullopt;
   if (a.is_vector()) return a;
   if (b.is_vector()) return b;
@@ -103,6 +103,7 @@ ExprPtr Checker::expr(const syntax::Expr& e) {
   if (const auto* c = e.as<Call>()) return call(*c, span);
   if (const auto* x = e.as<Index>()) return index(*x, span);
   if (const auto* s = e.as<Slice>()) return slice(*s, span);
+  if (const auto* m = e.as<MatrixSubscript>()) return matrix_subscript(*m, span);
   if (const auto* c = e.as<Conditional>()) return conditional(*c, span);
   if (const auto* v = e.as<VectorLit>()) return vector_literal(*v, span);
   return nullptr;  // ErrorExpr: reported by the builder
@@ -173,6 +174,7 @@ ExprPtr Checker::unary(const syntax::Unary& u, SourceSpan span) {
   ExprPtr operand = expr(*u.operand);
   if (!operand) return nullptr;
   if (u.op == syntax::UnaryOp::Not) {
+    if (operand->type.is_mask()) return not_elements(std::move(operand), span);
     if (!operand->type.is_bool()) {
       diags_.error("RV2004", u.operand->span,
                    "operand of `not` is a " + to_string(operand->type) + ", not a bool");
@@ -182,7 +184,7 @@ ExprPtr Checker::unary(const syntax::Unary& u, SourceSpan span) {
   }
   if (!operand->type.is_numeric()) {
     diags_.error("RV2001", u.operand->span,
-                 std::string("`") + syntax::spelling(u.op) + "` needs a number, found bool")
+                 std::string("`") + syntax::spelling(u.op) + "` needs a number, found " + to_string(operand->type))
         .help("convert with `float(...)`");
     return nullptr;
   }
@@ -233,21 +235,24 @@ ExprPtr Checker::arithmetic(syntax::BinaryOp op, ExprPtr lhs, ExprPtr rhs,
   const char* sym = syntax::spelling(op);
   for (auto [side, src] : {std::pair{lhs.get(), b.lhs.get()}, std::pair{rhs.get(), b.rhs.get()}}) {
     if (!side->type.is_numeric()) {
-      diags_.error("RV2001", src->span, std::string("`") + sym + "` needs numbers, found bool")
-          .help("convert with `float(...)`, or write `if ... then 1.0 else 0.0`");
+      diags_.error("RV2001", src->span, std::string("`") + sym + "` needs numbers, found " + to_string(side->type))
+          .help(side->type.is_mask() ? "`float(m)` gives a mask's elements as 1.0 and 0.0; `count(m)` counts the true ones"
+                                     : "convert with `float(...)`, or write `if ... then 1.0 else 0.0`");
       return nullptr;
     }
   }
   Type lt = lhs->type, rt = rhs->type;
-  if (lt.is_vector() && rt.is_vector() && lt.length != rt.length) {
-    diags_.error("RV2006", span,
-                 fmt::format("`{}` of vectors of different lengths: {} and {}", sym,
-                             to_string(lt), to_string(rt)));
-    return nullptr;
-  }
   Type result;
   if (lt.is_vector() || rt.is_vector()) {
-    result = lt.is_vector() ? lt : rt;
+    std::optional<Type> shape = broadcast_shape(lt, rt);
+    if (!shape) {
+      Diagnostic& d = diags_.error("RV2006", span, shape_mismatch(fmt::format("`{}`", sym).c_str(), lt, rt));
+      if (lt.is_matrix() || rt.is_matrix()) d.note(kShapeNote);
+      return nullptr;
+    }
+    result = *shape;
+    lhs = broadcast_to(std::move(lhs), result);
+    rhs = broadcast_to(std::move(rhs), result);
   } else if (lt.kind == ScalarKind::Int && rt.kind == ScalarKind::Int &&
              op != syntax::BinaryOp::Div && op != syntax::BinaryOp::Pow) {
     result = Type::int_();
@@ -262,8 +267,12 @@ ExprPtr Checker::arithmetic(syntax::BinaryOp op, ExprPtr lhs, ExprPtr rhs,
 ExprPtr Checker::logical(syntax::BinaryOp op, ExprPtr lhs, ExprPtr rhs, const syntax::Binary& b,
                          SourceSpan span) {
   const char* sym = syntax::spelling(op);
+  if ((lhs->type.is_mask() || rhs->type.is_mask()) && (lhs->type.is_mask() || lhs->type.is_bool()) &&
+      (rhs->type.is_mask() || rhs->type.is_bool())) {
+    return logical_elements(op == syntax::BinaryOp::And, std::move(lhs), std::move(rhs), span);
+  }
   for (auto [side, src] : {std::pair{lhs.get(), b.lhs.get()}, std::pair{rhs.get(), b.rhs.get()}}) {
-    if (!side->type.is_bool()) {
+    if (!side->type.is_bool() && !side->type.is_mask()) {
       diags_.error("RV2004", src->span,
                    std::string("operand of `") + sym + "` is a " + to_string(side->type) +
                        ", not a bool")
@@ -306,8 +315,14 @@ ExprPtr Checker::compare(const syntax::Compare& c, SourceSpan span) {
     ExprPtr pair = compare_pair(c.ops[i], std::move(lhs), std::move(rhs), c.operands[i]->span,
                                 c.operands[i + 1]->span);
     if (!pair) return nullptr;
-    chain = chain ? make_node(Op::And, Type::bool_(), span, two(std::move(chain), std::move(pair)))
-                  : std::move(pair);
+    if (!chain) {
+      chain = std::move(pair);
+    } else if (chain->type.is_mask() || pair->type.is_mask()) {
+      chain = logical_elements(true, std::move(chain), std::move(pair), span);
+      if (!chain) return nullptr;
+    } else {
+      chain = make_node(Op::And, Type::bool_(), span, two(std::move(chain), std::move(pair)));
+    }
   }
   return chain;
 }
@@ -315,13 +330,17 @@ ExprPtr Checker::compare(const syntax::Compare& c, SourceSpan span) {
 ExprPtr Checker::compare_pair(syntax::CompareOp op, ExprPtr lhs, ExprPtr rhs, SourceSpan lspan,
                               SourceSpan rspan) {
   const char* sym = syntax::spelling(op);
-  for (auto [side, where] : {std::pair{lhs.get(), lspan}, std::pair{rhs.get(), rspan}}) {
-    if (side->type.is_vector()) {
-      diags_.error("RV2001", where,
-                   std::string("`") + sym + "` compares scalars, found " + to_string(side->type))
-          .help("compare a reduction, such as `norm(v)` or `max(v)`, or an element `v[0]`");
-      return nullptr;
-    }
+  Op o = Op::Ne;
+  switch (op) {
+    case syntax::CompareOp::Lt: o = Op::Lt; break;
+    case syntax::CompareOp::Le: o = Op::Le; break;
+    case syntax::CompareOp::Gt: o = Op::Gt; break;
+    case syntax::CompareOp::Ge: o = Op::Ge; break;
+    case syntax::CompareOp::Eq: o = Op::Eq; break;
+    case syntax::CompareOp::Ne: o = Op::Ne; break;
+  }
+  if (lhs->type.is_vector() || rhs->type.is_vector()) {
+    return compare_elements(o, std::move(lhs), std::move(rhs), lspan, rspan, sym);
   }
   bool equality = op == syntax::CompareOp::Eq || op == syntax::CompareOp::Ne;
   bool lb = lhs->type.is_bool(), rb = rhs->type.is_bool();
@@ -338,15 +357,6 @@ ExprPtr Checker::compare_pair(syntax::CompareOp op, ExprPtr lhs, ExprPtr rhs, So
     lhs = coerce(std::move(lhs), *t);
     rhs = coerce(std::move(rhs), *t);
   }
-  Op o = Op::Ne;
-  switch (op) {
-    case syntax::CompareOp::Lt: o = Op::Lt; break;
-    case syntax::CompareOp::Le: o = Op::Le; break;
-    case syntax::CompareOp::Gt: o = Op::Gt; break;
-    case syntax::CompareOp::Ge: o = Op::Ge; break;
-    case syntax::CompareOp::Eq: o = Op::Eq; break;
-    case syntax::CompareOp::Ne: o = Op::Ne; break;
-  }
   return make_node(o, Type::bool_(), SourceSpan::cover(lspan, rspan),
                    two(std::move(lhs), std::move(rhs)));
 }
@@ -359,7 +369,9 @@ ExprPtr Checker::condition(const syntax::Expr& e, const char* what) {
     diags_.error("RV2004", e.span,
                  std::string("condition of ") + what + " is a " + to_string(c->type) +
                      ", not a bool")
-        .help("numbers have no truth value; compare explicitly, e.g. `x > 0.0`");
+        .help(c->type.is_mask() ? "a mask holds one truth value per element: reduce it with `any(...)` or "
+                                  "`all(...)`, or choose per element with `where(m, a, b)`"
+                                : "numbers have no truth value; compare explicitly, e.g. `x > 0.0`");
     return nullptr;
   }
   return c;
@@ -466,68 +478,28 @@ std::optional<int64_t> Checker::constant_index(const syntax::Expr& e, const char
 
 ExprPtr Checker::index(const syntax::Index& x, SourceSpan span) {
   ExprPtr base = expr(*x.base);
-  std::optional<int64_t> i = constant_index(*x.index, "an index");
-  if (!base || !i) return nullptr;
+  if (!base) {
+    constant_index(*x.index, "an index");  // reported on its own if it is wrong too
+    return nullptr;
+  }
   if (!base->type.is_vector()) {
+    constant_index(*x.index, "an index");
     diags_.error("RV2009", x.base->span,
                  "only vectors can be indexed; this is a " + to_string(base->type));
     return nullptr;
   }
-  int64_t n = base->type.length;
-  int64_t k = *i < 0 ? *i + n : *i;
-  if (k < 0 || k >= n) {
-    diags_.error("RV2007", x.index->span,
-                 fmt::format("index {} is out of bounds for a {}", *i, to_string(base->type)))
-        .note(fmt::format("valid indices are 0 to {}, or -{} to -1", n - 1, n));
-    return nullptr;
-  }
-  ExprPtr e = make_node(Op::Index, Type::float_(), span, one(std::move(base)));
-  e->start = static_cast<uint32_t>(k);
-  return e;
+  return index_value(std::move(base), *x.index, span);
 }
 
 ExprPtr Checker::slice(const syntax::Slice& s, SourceSpan span) {
   ExprPtr base = expr(*s.base);
-  std::optional<int64_t> lo = s.lo ? constant_index(*s.lo, "a slice bound") : 0;
-  std::optional<int64_t> hi = s.hi ? constant_index(*s.hi, "a slice bound") : std::optional<int64_t>(-1);
-  if (!base || !lo || !hi) return nullptr;
+  if (!base) return nullptr;
   if (!base->type.is_vector()) {
     diags_.error("RV2009", s.base->span,
                  "only vectors can be sliced; this is a " + to_string(base->type));
     return nullptr;
   }
-  int64_t n = base->type.length;
-  int64_t a = *lo < 0 ? *lo + n : *lo;
-  int64_t b = !s.hi ? n : (*hi < 0 ? *hi + n : *hi);
-  for (auto [value, bound, src] : {std::tuple{a, *lo, s.lo.get()}, std::tuple{b, *hi, s.hi.get()}}) {
-    if (src && (value < 0 || value > n)) {
-      diags_.error("RV2007", src->span,
-                   fmt::format("slice bound {} is out of bounds for a {}", bound,
-                               to_string(base->type)))
-          .note(fmt::format("slice bounds lie in 0..{} (or -{}..-1)", n, n));
-      return nullptr;
-    }
-  }
-  int64_t step = 1;
-  if (s.step) {
-    std::optional<int64_t> k = constant_index(*s.step, "a slice step");
-    if (!k) return nullptr;
-    if (*k <= 0) {
-      diags_.error("RV2007", s.step->span, fmt::format("a slice step must be positive; this is {}", *k))
-          .note("there are no reversed slices; write the elements out, as `[v[2], v[1], v[0]]`");
-      return nullptr;
-    }
-    step = *k;
-  }
-  if (a >= b) {
-    diags_.error("RV2012", span, fmt::format("the slice [{}:{}] selects no elements", a, b));
-    return nullptr;
-  }
-  if (step > 1) return strided(std::move(base), a, b, step, span);
-  ExprPtr e = make_node(Op::Slice, Type::vector(static_cast<uint32_t>(b - a)), span,
-                        one(std::move(base)));
-  e->start = static_cast<uint32_t>(a);
-  return e;
+  return slice_value(std::move(base), s, span);
 }
 
 ExprPtr Checker::vector_literal(const syntax::VectorLit& v, SourceSpan span) {
@@ -544,35 +516,17 @@ ExprPtr Checker::vector_literal(const syntax::VectorLit& v, SourceSpan span) {
   bool ok = true;
   for (const syntax::ExprPtr& el : v.elements) {
     ExprPtr e = expr(*el);
-    if (e && !(e->type.is_scalar() && e->type.is_numeric())) {
-      diags_.error("RV2013", el->span,
-                   "vector elements must be numbers; this is a " + to_string(e->type));
-      e = nullptr;
-    }
     ok &= e != nullptr;
-    if (e) elements.push_back(to_float(std::move(e)));
+    if (e) elements.push_back(std::move(e));
   }
   if (!ok) return nullptr;
+  bool numbers = true;
+  for (const ExprPtr& e : elements) numbers &= e->type.is_scalar() && e->type.is_numeric();
+  if (!numbers) return nested_literal(std::move(elements), v, span);
+  for (ExprPtr& e : elements) e = to_float(std::move(e));
   Type t = Type::vector(static_cast<uint32_t>(elements.size()));
   return make_node(Op::MakeVector, t, span, std::move(elements));
 }
 
 }  // namespace rv::check_detail
 
-namespace rv::check_detail {
-
-// `v[a:b:k]`: every k-th element from a up to b, written out as a vector of
-// element reads (the base computed once), so the engines need nothing new.
-ExprPtr Checker::strided(ExprPtr base, int64_t a, int64_t b, int64_t step, SourceSpan span) {
-  ExprPtr v = shared_operand(std::move(base));
-  std::vector<ExprPtr> elements;
-  for (int64_t k = a; k < b; k += step) {
-    ExprPtr e = make_node(Op::Index, Type::float_(), span, one(clone_leaf(*v)));
-    e->start = static_cast<uint32_t>(k);
-    elements.push_back(std::move(e));
-  }
-  Type t = Type::vector(static_cast<uint32_t>(elements.size()));
-  return make_node(Op::MakeVector, t, span, std::move(elements));
-}
-
-}  // namespace rv::check_detail

@@ -64,7 +64,7 @@ std::optional<Type> Checker::annotated_type(const syntax::Param& p, const Schema
   } else if (t.base == "float" && t.length && t.length->empty()) {
     d.help("a vector type needs its length, as in `float[4]`");
   } else {
-    d.help("types are `float`, `int`, `bool` and `float[N]`");
+    d.help("types are `float`, `int`, `bool`, `float[N]` and `float[N, M]`");
   }
   return std::nullopt;
 }

@@ -5,6 +5,7 @@
 // one message.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -110,12 +111,32 @@ class Checker {
   ExprPtr condition(const syntax::Expr& e, const char* what);
   ExprPtr index(const syntax::Index& x, SourceSpan span);
   ExprPtr slice(const syntax::Slice& s, SourceSpan span);
-  ExprPtr strided(ExprPtr base, int64_t a, int64_t b, int64_t step, SourceSpan span);
   ExprPtr vector_literal(const syntax::VectorLit& v, SourceSpan span);
   std::optional<int64_t> constant_index(const syntax::Expr& e, const char* what);
   std::optional<int64_t> const_int(const checked::Expr& e, int depth = 0) const;
   void mark_compile_time_reads(const checked::Expr& e);
   ExprPtr shared_operand(ExprPtr e);
+
+  // ---- matrices and masks (check_shape.cpp)
+  ExprPtr broadcast_to(ExprPtr e, Type target);
+  ExprPtr each_element(Type shape, std::vector<ExprPtr> operands, SourceSpan span,
+                       const std::function<ExprPtr(std::vector<ExprPtr>)>& f);
+  ExprPtr compare_elements(Op op, ExprPtr lhs, ExprPtr rhs, SourceSpan lspan, SourceSpan rspan, const char* sym);
+  ExprPtr logical_elements(bool is_and, ExprPtr lhs, ExprPtr rhs, SourceSpan span);
+  ExprPtr not_elements(ExprPtr m, SourceSpan span);
+  std::optional<std::vector<uint32_t>> range_indices(const syntax::Expr* lo, const syntax::Expr* hi,
+                                                     const syntax::Expr* step, Type base, int64_t n,
+                                                     SourceSpan span);
+  std::optional<uint32_t> index_in(const syntax::Expr& index, Type base, int64_t n, const char* what);
+  ExprPtr gather(ExprPtr base, const std::vector<uint32_t>& picks, Type type, SourceSpan span);
+  ExprPtr element_value(ExprPtr base, uint32_t k, SourceSpan span);
+  ExprPtr index_value(ExprPtr base, const syntax::Expr& index, SourceSpan span);
+  ExprPtr slice_value(ExprPtr base, const syntax::Slice& s, SourceSpan span);
+  std::optional<std::vector<uint32_t>> axis_picks(const syntax::Expr& sub, Type base, int64_t n,
+                                                  const char* what, bool& single);
+  ExprPtr matrix_subscript(const syntax::MatrixSubscript& m, SourceSpan span);
+  ExprPtr vector_with_two_subscripts(ExprPtr base, const syntax::MatrixSubscript& m, SourceSpan span);
+  ExprPtr nested_literal(std::vector<ExprPtr> elements, const syntax::VectorLit& v, SourceSpan span);
 
   // ---- calls (check_call.cpp)
   ExprPtr call(const syntax::Call& c, SourceSpan span);
@@ -132,6 +153,16 @@ class Checker {
   ExprPtr quat_rotate(const checked::Expr& q, const checked::Expr& v, SourceSpan span);
   ExprPtr vector_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c,
                       SourceSpan span);
+  ExprPtr transform(std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  // check_array.cpp: masks, arrays and reductions along an axis.
+  std::optional<uint32_t> axis_of(const Builtin& b, const checked::Expr& arg, const syntax::Call& c);
+  ExprPtr reduce_axis(const Builtin& b, ExprPtr m, uint32_t axis, SourceSpan span);
+  ExprPtr mask_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  ExprPtr where(std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  ExprPtr array_call(const Builtin& b, std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  ExprPtr arg_extreme(ExprPtr v, bool smallest, SourceSpan span);
+  ExprPtr with_element(std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span);
+  ExprPtr reshaped(std::vector<ExprPtr> args, const syntax::Call& c);
 };
 
 // ---- typed-node helpers (check_expr.cpp)
@@ -139,6 +170,65 @@ ExprPtr make_node(Op op, Type type, SourceSpan span, std::vector<ExprPtr> args =
 ExprPtr make_float(double value, SourceSpan span);
 // A copy of a leaf (Const, Input or Local) node.
 ExprPtr clone_leaf(const checked::Expr& e);
+
+// Builds typed nodes at one source span, for the passes that write a
+// built-in out in element operations (geometry, matrices, masks).
+class NodeBuilder {
+ public:
+  explicit NodeBuilder(SourceSpan span) : span_(span) {}
+
+  ExprPtr at(const checked::Expr& v, uint32_t i) const {
+    ExprPtr e = make_node(Op::Index, Type::float_(), span_, one(clone_leaf(v)));
+    e->start = i;
+    return e;
+  }
+  ExprPtr bin(Op op, ExprPtr a, ExprPtr b) const {
+    Type t = (a->type.is_vector() ? a->type : b->type).as_mask(false);
+    std::vector<ExprPtr> args;
+    args.push_back(std::move(a));
+    args.push_back(std::move(b));
+    return make_node(op, t, span_, std::move(args));
+  }
+  ExprPtr call(BuiltinId id, Type t, std::vector<ExprPtr> args) const {
+    ExprPtr e = make_node(Op::Call, t, span_, std::move(args));
+    e->builtin = id;
+    return e;
+  }
+  ExprPtr num(double v) const { return make_float(v, span_); }
+  ExprPtr vec(std::vector<ExprPtr> elements) const {
+    Type t = Type::vector(static_cast<uint32_t>(elements.size()));
+    return make_node(Op::MakeVector, t, span_, std::move(elements));
+  }
+  ExprPtr broadcast(ExprPtr scalar, uint32_t n) const {
+    return make_node(Op::Broadcast, Type::vector(n), span_, one(std::move(scalar)));
+  }
+  static std::vector<ExprPtr> one(ExprPtr a) {
+    std::vector<ExprPtr> v;
+    v.push_back(std::move(a));
+    return v;
+  }
+  static std::vector<ExprPtr> two(ExprPtr a, ExprPtr b) {
+    std::vector<ExprPtr> v;
+    v.push_back(std::move(a));
+    v.push_back(std::move(b));
+    return v;
+  }
+
+ private:
+  SourceSpan span_;
+};
+
+
+// ---- shapes (check_shape.cpp)
+// The shape two operands combine to (numbers; a scalar with a scalar has none).
+std::optional<Type> broadcast_shape(Type a, Type b);
+std::string shape_mismatch(const char* what, Type a, Type b);
+extern const char* kShapeNote;
+ExprPtr element_of(const checked::Expr& leaf, Type target, uint32_t k, SourceSpan span);
+ExprPtr mask_element(ExprPtr b);  // a bool as 1.0 or 0.0
+ExprPtr truth_of(ExprPtr element);  // a mask element as a bool
+
+// ---- more typed-node helpers (check_expr.cpp)
 ExprPtr to_float(ExprPtr e);
 // Converts `e` to `target` (int to float, scalar to float[N]); e must fit.
 ExprPtr coerce(ExprPtr e, Type target);

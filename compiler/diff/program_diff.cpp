@@ -56,7 +56,12 @@ void collect_names(const Expr& e, std::set<std::string>& out) {
         if constexpr (std::is_same_v<T, Unary>) one(node.operand);
         if constexpr (std::is_same_v<T, Binary>) { one(node.lhs); one(node.rhs); }
         if constexpr (std::is_same_v<T, Compare>) all(node.operands);
-        if constexpr (std::is_same_v<T, Call>) all(node.args);
+        if constexpr (std::is_same_v<T, Call>) {
+          all(node.args);
+          for (const Keyword& k : node.keywords) one(k.value);
+        }
+        if constexpr (std::is_same_v<T, Range>) { one(node.lo); one(node.hi); one(node.step); }
+        if constexpr (std::is_same_v<T, MatrixSubscript>) { one(node.base); one(node.row); one(node.col); }
         if constexpr (std::is_same_v<T, Index>) { one(node.base); one(node.index); }
         if constexpr (std::is_same_v<T, Slice>) { one(node.base); one(node.lo); one(node.hi); one(node.step); }
         if constexpr (std::is_same_v<T, Conditional>) {

@@ -35,7 +35,7 @@ ExprPtr int_lit(int64_t v) {
 ExprPtr name(const std::string& n) { return node(Name{n}); }
 
 ExprPtr call(std::string callee, std::vector<ExprPtr> args) {
-  return node(Call{std::move(callee), {}, std::move(args)});
+  return node(Call{std::move(callee), {}, std::move(args), {}});
 }
 
 std::vector<ExprPtr> list(ExprPtr a) {
@@ -47,6 +47,12 @@ std::vector<ExprPtr> list(ExprPtr a) {
 std::vector<ExprPtr> list(ExprPtr a, ExprPtr b) {
   std::vector<ExprPtr> v = list(std::move(a));
   v.push_back(std::move(b));
+  return v;
+}
+
+std::vector<ExprPtr> list(ExprPtr a, ExprPtr b, ExprPtr c) {
+  std::vector<ExprPtr> v = list(std::move(a), std::move(b));
+  v.push_back(std::move(c));
   return v;
 }
 
@@ -119,8 +125,7 @@ class Generator {
       const SchemaVariable& v = *all[static_cast<std::size_t>(k)];
       Param param;
       param.name = v.name;
-      param.type.base = v.type.kind == ScalarKind::Int ? "int" : v.type.kind == ScalarKind::Bool ? "bool" : "float";
-      if (v.type.is_vector()) param.type.length = std::to_string(v.type.length);
+      param.type = syntax::type_name(v.type);
       p.params.push_back(std::move(param));
       scope_.push_back({v.name, v.type});
     }
@@ -243,6 +248,7 @@ class Generator {
       }
       case 6: {
         uint32_t n = vector_length();
+        if (opt_.arrays && chance(0.15)) return matrix_scalar(depth);
         if (chance(0.2)) return call("dot", list(gen_vector(n, depth - 1), gen_vector(n, depth - 1)));
         if (opt_.geometry && chance(0.1)) {
           return call("angle_between", list(gen_vector(n, depth - 1), gen_vector(n, depth - 1)));
@@ -288,7 +294,14 @@ class Generator {
         a.push_back(gen_int(depth - 1));
         return call("clip", std::move(a));
       }
-      case 5: return call("int", list(chance(0.8) ? gen_float(depth - 1) : gen_bool(depth - 1)));
+      case 5: {
+        if (opt_.arrays && chance(0.3)) {
+          uint32_t n = std::min<uint32_t>(vector_length(), 16);
+          if (chance(0.5)) return call("count", list(gen_mask(n, depth - 1)));
+          return call(chance(0.5) ? "argmin" : "argmax", list(gen_vector(n, depth - 1)));
+        }
+        return call("int", list(chance(0.8) ? gen_float(depth - 1) : gen_bool(depth - 1)));
+      }
       default: return conditional(Type::int_(), depth);
     }
   }
@@ -311,8 +324,145 @@ class Generator {
         return node(std::move(c));
       }
       case 2: return node(Binary{chance(0.5) ? BinaryOp::And : BinaryOp::Or, gen_bool(depth - 1), gen_bool(depth - 1)});
-      case 3: return node(Unary{UnaryOp::Not, gen_bool(depth - 1)});
+      case 3: {
+        if (opt_.arrays && chance(0.3)) {
+          uint32_t n = std::min<uint32_t>(vector_length(), 16);
+          if (chance(0.3)) return node(Index{gen_mask(n, depth - 1), int_lit(pick(0, static_cast<int>(n) - 1))});
+          return call(chance(0.5) ? "any" : "all", list(gen_mask(n, depth - 1)));
+        }
+        return node(Unary{UnaryOp::Not, gen_bool(depth - 1)});
+      }
       default: return conditional(Type::bool_(), depth);
+    }
+  }
+
+  // A mask bool[n].
+  ExprPtr gen_mask(uint32_t n, int depth) {
+    int r = depth <= 0 ? 0 : pick(0, 5);
+    if (r <= 1) {  // an elementwise comparison; a scalar side broadcasts
+      Compare c;
+      c.operands.push_back(gen_vector(n, depth - 1));
+      c.operands.push_back(chance(0.5) ? gen_float(depth - 1) : gen_vector(n, depth - 1));
+      c.ops.push_back(static_cast<CompareOp>(pick(0, 5)));
+      return node(std::move(c));
+    }
+    if (r == 2) {
+      return node(Binary{chance(0.5) ? BinaryOp::And : BinaryOp::Or, gen_mask(n, depth - 1),
+                         chance(0.3) ? gen_bool(depth - 1) : gen_mask(n, depth - 1)});
+    }
+    if (r == 3) return node(Unary{UnaryOp::Not, gen_mask(n, depth - 1)});
+    if (r == 4 && static_cast<int>(n) <= opt_.max_literal_vector) {
+      VectorLit lit;
+      for (uint32_t k = 0; k < n; ++k) lit.elements.push_back(gen_bool(depth - 1));
+      return node(std::move(lit));
+    }
+    Compare c;  // masks compared with each other
+    c.operands.push_back(gen_mask(n, depth - 1));
+    c.operands.push_back(gen_mask(n, depth - 1));
+    c.ops.push_back(chance(0.5) ? CompareOp::Eq : CompareOp::Ne);
+    return node(std::move(c));
+  }
+
+  // A float[rows, cols].
+  ExprPtr gen_matrix(uint32_t rows, uint32_t cols, int depth) {
+    int r = depth <= 0 ? pick(0, 1) : pick(0, 7);
+    switch (r) {
+      case 0: return call("reshape", list(gen_vector(rows * cols, depth - 1), int_lit(rows), int_lit(cols)));
+      case 1: {
+        VectorLit lit;
+        for (uint32_t k = 0; k < rows; ++k) lit.elements.push_back(gen_vector(cols, depth - 1));
+        return node(std::move(lit));
+      }
+      case 2: {  // a row, a scalar or a matrix with a matrix
+        static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div};
+        int shape = pick(0, 2);
+        ExprPtr b = shape == 0 ? gen_vector(cols, depth - 1) : shape == 1 ? gen_float(depth - 1)
+                                                                           : gen_matrix(rows, cols, depth - 1);
+        return chance(0.5) ? node(Binary{one_of(ops), gen_matrix(rows, cols, depth - 1), std::move(b)})
+                           : node(Binary{one_of(ops), std::move(b), gen_matrix(rows, cols, depth - 1)});
+      }
+      case 3: return call(function(opt_.unary_math, kUnaryMath), list(gen_matrix(rows, cols, depth - 1)));
+      case 4: {
+        if (rows == 3 && cols == 3) return call("quat_to_matrix", list(gen_vector(4, depth - 1)));
+        if (cols == 3) return call("transform", list(gen_vector(7, depth - 1), gen_matrix(rows, 3, depth - 1)));
+        return gen_matrix(rows, cols, depth - 1);
+      }
+      case 5: {  // rows of a taller matrix
+        uint32_t more = rows + static_cast<uint32_t>(pick(1, 2));
+        uint32_t lo = static_cast<uint32_t>(pick(0, static_cast<int>(more - rows)));
+        return node(Slice{gen_matrix(more, cols, depth - 1), int_lit(lo), int_lit(lo + rows), nullptr});
+      }
+      case 6: {
+        Call c{chance(0.5) ? "where" : "clip", {}, {}, {}};
+        if (c.callee == "where") {
+          c.args = list(gen_matrix_mask(rows, cols, depth - 1), gen_matrix(rows, cols, depth - 1), gen_float(depth - 1));
+        } else {
+          c.args = list(gen_matrix(rows, cols, depth - 1), gen_float(depth - 1), gen_vector(cols, depth - 1));
+        }
+        return node(std::move(c));
+      }
+      default: return conditional_matrix(rows, cols, depth);
+    }
+  }
+
+  ExprPtr gen_matrix_mask(uint32_t rows, uint32_t cols, int depth) {
+    Compare c;
+    c.operands.push_back(gen_matrix(rows, cols, depth - 1));
+    c.operands.push_back(chance(0.5) ? gen_float(depth - 1) : gen_vector(cols, depth - 1));
+    c.ops.push_back(static_cast<CompareOp>(pick(0, 5)));
+    return node(std::move(c));
+  }
+
+  ExprPtr conditional_matrix(uint32_t rows, uint32_t cols, int depth) {
+    Conditional c;
+    c.conditions.push_back(gen_bool(depth - 1));
+    c.values.push_back(gen_matrix(rows, cols, depth - 1));
+    c.otherwise = gen_matrix(rows, cols, depth - 1);
+    return node(std::move(c));
+  }
+
+  static ExprPtr axis_call(std::string callee, ExprPtr m, int axis) {
+    Call c{std::move(callee), {}, {}, {}};
+    c.args.push_back(std::move(m));
+    c.keywords.push_back(Keyword{"axis", {}, int_lit(axis)});
+    return node(std::move(c));
+  }
+
+  // A scalar read from a matrix: a whole reduction or one element.
+  ExprPtr matrix_scalar(int depth) {
+    uint32_t rows = static_cast<uint32_t>(pick(1, 3)), cols = static_cast<uint32_t>(pick(1, 4));
+    if (chance(0.5)) return call(one_of(kReductions), list(gen_matrix(rows, cols, depth - 1)));
+    return node(MatrixSubscript{gen_matrix(rows, cols, depth - 1), int_lit(pick(0, static_cast<int>(rows) - 1)),
+                                int_lit(pick(-static_cast<int>(cols), static_cast<int>(cols) - 1))});
+  }
+
+  // A float[n] read from a matrix: a row, a column, or a reduction along an axis.
+  ExprPtr matrix_vector(uint32_t n, int depth) {
+    uint32_t other = static_cast<uint32_t>(pick(1, 3));
+    switch (pick(0, 3)) {
+      case 0: return node(Index{gen_matrix(other, n, depth - 1), int_lit(pick(0, static_cast<int>(other) - 1))});
+      case 1: {
+        ExprPtr all = node(Range{nullptr, nullptr, nullptr});
+        return node(MatrixSubscript{gen_matrix(n, other, depth - 1), std::move(all),
+                                    int_lit(pick(0, static_cast<int>(other) - 1))});
+      }
+      case 2: return axis_call(one_of(kReductions), gen_matrix(n, other, depth - 1), chance(0.5) ? 1 : -1);
+      default: return axis_call(one_of(kReductions), gen_matrix(other, n, depth - 1), chance(0.5) ? 0 : -2);
+    }
+  }
+
+  // where, with_element and float of a mask, giving a float[n].
+  ExprPtr array_vector(uint32_t n, int depth) {
+    switch (pick(0, 2)) {
+      case 0: {
+        ExprPtr other = chance(0.5) ? gen_float(depth - 1) : gen_vector(n, depth - 1);
+        return call("where", list(gen_mask(n, depth - 1), gen_vector(n, depth - 1), std::move(other)));
+      }
+      case 1: {
+        int64_t i = pick(-static_cast<int>(n), static_cast<int>(n) - 1);
+        return call("with_element", list(gen_vector(n, depth - 1), int_lit(i), gen_float(depth - 1)));
+      }
+      default: return call("float", list(gen_mask(n, depth - 1)));
     }
   }
 
@@ -340,7 +490,7 @@ class Generator {
       a.push_back(float_lit(-1e300));
       a.push_back(float_lit(1e300));
       return a;
-    }()});
+    }(), {}});
   }
 
   // A vector of length n built from an input that is at least that long.
@@ -348,7 +498,7 @@ class Generator {
     for (const Var& v : scope_) {
       if (v.type.is_vector() && v.type.length >= n) {
         return v.type.length == n ? name(v.name)
-                                  : node(Slice{name(v.name), int_lit(0), int_lit(static_cast<int64_t>(n))});
+                                  : node(Slice{name(v.name), int_lit(0), int_lit(static_cast<int64_t>(n)), nullptr});
       }
     }
     VectorLit lit;
@@ -372,6 +522,7 @@ class Generator {
   ExprPtr gen_vector(uint32_t n, int depth) {
     if (depth <= 0 || chance(0.3)) return vector_leaf(n);
     if (opt_.geometry && chance(0.1)) return geometric_vector(n, depth);
+    if (opt_.arrays && n <= 16 && chance(0.12)) return chance(0.5) ? matrix_vector(n, depth) : array_vector(n, depth);
     switch (pick(0, 5)) {
       case 0: case 1: {
         static const BinaryOp ops[] = {BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div,

@@ -36,6 +36,11 @@ struct GeneratorOptions {
   // Draw the geometry built-ins too (normalize, cross, angle_between and
   // the quaternion functions), and strided slices.
   bool geometry = true;
+  // Draw matrices (reshape, literals, subscripts, row broadcasting, axis
+  // reductions, quat_to_matrix, transform) and masks (elementwise
+  // comparisons, and/or/not, any, all, count, where), argmin, argmax and
+  // with_element.
+  bool arrays = true;
 };
 
 syntax::Program random_program(const Schema& schema, uint64_t seed,

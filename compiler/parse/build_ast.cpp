@@ -62,7 +62,14 @@ struct ChildDepth {
   int operator()(const Compare& c) const {
     return of(c.operands) + static_cast<int>(c.ops.size()) - 1;
   }
-  int operator()(const Call& c) const { return of(c.args); }
+  // The checker writes matrix operations out a few levels deep.
+  int operator()(const Call& c) const {
+    int d = of(c.args);
+    for (const Keyword& k : c.keywords) d = std::max(d, of(k.value));
+    return d + (c.keywords.empty() ? 0 : 2);
+  }
+  int operator()(const Range& r) const { return std::max({of(r.lo), of(r.hi), of(r.step)}); }
+  int operator()(const MatrixSubscript& m) const { return std::max({of(m.base), of(m.row), of(m.col)}) + 2; }
   int operator()(const Index& x) const { return std::max(of(x.base), of(x.index)); }
   int operator()(const Slice& s) const { return std::max({of(s.base), of(s.lo), of(s.hi)}); }
   // Each elif arm becomes one more nested select when checked.
@@ -174,7 +181,7 @@ class AstBuilder {
   // ---------------------------------------------------------------- header
 
   /// param : IDENT COLON typeName ;
-  /// typeName : dotted (LBRACKET length=(INT | NUMBER | IDENT)? RBRACKET)? ;
+  /// typeName : dotted (LBRACKET (length=typeLength (COMMA cols=typeLength)?)? RBRACKET)? ;
   Param param(RP::ParamContext* ctx, std::size_t next_index) {
     Param p;
     p.comments.leading = texts(take_before(ctx->getStart()->getTokenIndex()));
@@ -183,7 +190,10 @@ class AstBuilder {
     RP::TypeNameContext* t = ctx->typeName();
     p.type.base = t->dotted()->getText();
     p.type.span = ctx_span(t);
-    if (t->LBRACKET()) p.type.length = t->length ? t->length->getText() : "";
+    if (t->LBRACKET()) {
+      p.type.length = t->length ? t->length->getText() : "";
+      if (t->cols) *p.type.length += ", " + t->cols->getText();
+    }
     p.comments.trailing = take_trailing(ctx->getStop(), next_index);  // after the comma too
     return p;
   }
@@ -529,28 +539,27 @@ class AstBuilder {
     return acc;
   }
 
-  // `base[s]`, or with several subscripts the one an environment's program
-  // means: a leading `:` or `...` is a batch dimension, which programs do not
-  // have (they see one environment), so it is reported and dropped.
+  // `base[s]`, or `base[r, c]` for a matrix. Whether two subscripts fit is
+  // a question of the base's type, so the checker answers it (a leading `:`
+  // on a vector is a batch dimension, RV0111). `...` and a third subscript
+  // fit nothing and are reported here; a leading `...` is dropped.
   ExprPtr subscripted(ExprPtr base, const std::vector<RP::SubscriptContext*>& subs, antlr4::Token* close) {
     SourceSpan span = SourceSpan::cover(base->span, token_span(close));
     std::size_t first = 0;
-    if (subs.size() > 1) {
-      bool batch = dynamic_cast<RP::EllipsisSubscriptContext*>(subs[0]) ||
-                   (dynamic_cast<RP::SliceSubscriptContext*>(subs[0]) &&
-                    !static_cast<RP::SliceSubscriptContext*>(subs[0])->lo &&
-                    !static_cast<RP::SliceSubscriptContext*>(subs[0])->hi);
+    bool ellipsis = dynamic_cast<RP::EllipsisSubscriptContext*>(subs[0]) != nullptr;
+    if (subs.size() > 1 && ellipsis) {
       std::string base_text = print_expr(*base);
-      if (batch) {
-        std::string rest = subs[1]->getText();
-        diags_.error("RV0111", ctx_span(subs[0]), "a program sees one environment: there is no batch dimension")
-            .suggest(base_text + "[" + rest + "]", "write `" + base_text + "[" + rest + "]`")
-            .note("the reward is evaluated for each environment on its own; batching is revolvec's job");
-        first = 1;
-      } else {
-        diags_.error("RV0111", ctx_span(subs[1]), "a subscript takes one index or slice")
-            .help("vectors are one-dimensional: write `" + base_text + "[" + subs[0]->getText() + "]`");
-      }
+      std::string rest = subs[1]->getText();
+      diags_.error("RV0111", ctx_span(subs[0]), "a program sees one environment: there is no batch dimension")
+          .suggest(base_text + "[" + rest + "]", "write `" + base_text + "[" + rest + "]`")
+          .note("the reward is evaluated for each environment on its own; batching is revolvec's job");
+      first = 1;
+    } else if (subs.size() > 2) {
+      diags_.error("RV0111", ctx_span(subs[2]), "a subscript takes at most two indices or slices")
+          .help("vectors take one (`v[2]`, `v[0:3]`) and matrices two (`m[1, 2]`, `m[:, 0]`)");
+      return make(span, ErrorExpr{});
+    } else if (subs.size() == 2) {
+      return make(span, MatrixSubscript{std::move(base), subscript(subs[0]), subscript(subs[1])});
     }
     RP::SubscriptContext* sub = subs[first];
     if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
@@ -565,6 +574,21 @@ class AstBuilder {
       return make(span, ErrorExpr{});
     }
     return make(span, Index{std::move(base), expr(static_cast<RP::IndexSubscriptContext*>(sub)->expr())});
+  }
+
+  // One subscript of `m[r, c]`: an index expression or a Range.
+  ExprPtr subscript(RP::SubscriptContext* sub) {
+    SourceSpan span = ctx_span(sub);
+    if (auto* s = dynamic_cast<RP::SliceSubscriptContext*>(sub)) {
+      return make(span, Range{s->lo ? expr(s->lo) : nullptr, s->hi ? expr(s->hi) : nullptr,
+                              s->step ? expr(s->step) : nullptr});
+    }
+    if (dynamic_cast<RP::EllipsisSubscriptContext*>(sub)) {
+      diags_.error("RV0111", span, "`...` has no meaning here: a program sees one environment")
+          .help("index the matrix itself, as `m[1, 2]` or `m[:, 0]`");
+      return make(span, ErrorExpr{});
+    }
+    return expr(static_cast<RP::IndexSubscriptContext*>(sub)->expr());
   }
 
   // The alternative is told by the first token: each starts differently.
@@ -649,8 +673,8 @@ class AstBuilder {
     auto* dotted = rule_at<RP::DottedContext>(ctx, 0);
     std::string text = dotted_text(dotted);
     if (ctx->children.size() > 1) {  // ( argList? )
-      Call call{text, ctx_span(dotted), {}};
-      if (ctx->children.size() == 4) call.args = args(rule_at<RP::ArgListContext>(ctx, 2));
+      Call call{text, ctx_span(dotted), {}, {}};
+      if (ctx->children.size() == 4) arguments(rule_at<RP::ArgListContext>(ctx, 2), call);
       return make(span, std::move(call));
     }
     if (dotted->children.size() == 1) return make(span, Name{text});
@@ -670,25 +694,46 @@ class AstBuilder {
 
   /// argList : argument (COMMA argument)* COMMA? ;
   /// argument : (keyword=IDENT ASSIGN)? expr ;
+  void arguments(RP::ArgListContext* ctx, Call& call) {
+    for (RP::ArgumentContext* a : ctx->argument()) {
+      if (a->keyword && a->keyword->getText() == "axis") {
+        SourceSpan at = SourceSpan::cover(token_span(a->keyword), token_span(a->ASSIGN()->getSymbol()));
+        call.keywords.push_back(Keyword{"axis", at, expr(a->expr())});
+        continue;
+      }
+      if (a->keyword && keyword_argument(a)) continue;  // dropped: the call is checked without it
+      if (!call.keywords.empty()) {
+        diags_.error("RV0112", ctx_span(a), "a positional argument after `axis=`")
+            .help("write `axis=` last");
+      }
+      call.args.push_back(expr(a->expr()));
+    }
+  }
+
+  // A vector literal's elements: no keywords here.
   std::vector<ExprPtr> args(RP::ArgListContext* ctx) {
     std::vector<ExprPtr> out;
     for (RP::ArgumentContext* a : ctx->argument()) {
-      if (a->keyword && keyword_argument(a)) continue;  // dropped: the call is checked without it
+      if (a->keyword && keyword_argument(a)) continue;
       out.push_back(expr(a->expr()));
     }
     return out;
   }
 
-  // `f(x, dim=-1)`: built-ins take their arguments by position; a reduction
-  // always runs over the whole vector.
-  // True when the argument has no place here (`dim=`, `axis=`) and is dropped.
+  // `f(x, dim=-1)`: built-ins take their arguments by position, but for the
+  // reductions' `axis=` (kept, and checked against the argument's shape).
+  // True when the argument has no place here (`dim=`, `keepdim=`) and is dropped.
   bool keyword_argument(RP::ArgumentContext* a) {
     std::string k = a->keyword->getText();
     SourceSpan at = SourceSpan::cover(token_span(a->keyword), token_span(a->ASSIGN()->getSymbol()));
-    Diagnostic& d = diags_.error("RV0112", at, "`" + k + "=`: built-ins take no keyword arguments");
-    if (k == "dim" || k == "axis" || k == "keepdim" || k == "keepdims") {
-      d.help("a program sees one environment, so reductions such as `sum`, `mean` and `norm` run over the "
-             "whole vector: leave `" + k + "` out");
+    Diagnostic& d = diags_.error("RV0112", at, "`" + k + "=`: the only keyword argument is the reductions' `axis=`");
+    if (k == "dim") {
+      d.help("a program sees one environment, so a reduction of a vector runs over the whole vector: leave "
+             "`dim=` out; for a matrix `float[N, M]`, write `axis=0` (down the columns) or `axis=1` (along "
+             "each row)");
+      return true;
+    } else if (k == "keepdim" || k == "keepdims") {
+      d.help("reductions give a scalar for a vector and a vector for a matrix with `axis=`: leave `" + k + "` out");
       return true;
     } else if (k == "min" || k == "max" || k == "a_min" || k == "a_max" || k == "lo" || k == "hi") {
       d.help("pass the bounds by position: `clip(x, lo, hi)`");

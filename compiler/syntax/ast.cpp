@@ -40,6 +40,15 @@ const char* spelling(CompareOp op) {
   return "?";
 }
 
+TypeName type_name(const Type& type) {
+  TypeName t;
+  std::string text = to_string(type);
+  std::size_t bracket = text.find('[');
+  t.base = text.substr(0, bracket);
+  if (bracket != std::string::npos) t.length = text.substr(bracket + 1, text.size() - bracket - 2);
+  return t;
+}
+
 bool is_reserved_word(std::string_view word) {
   static constexpr std::string_view kWords[] = {
       "reward", "for", "let", "component", "total", "if", "then", "elif", "else",
@@ -81,7 +90,21 @@ struct EqualNode {
     return a.ops == b.ops && equal_list(a.operands, b.operands);
   }
   bool operator()(const Call& a, const Call& b) const {
-    return a.callee == b.callee && equal_list(a.args, b.args);
+    if (a.callee != b.callee || !equal_list(a.args, b.args) || a.keywords.size() != b.keywords.size()) {
+      return false;
+    }
+    for (std::size_t i = 0; i < a.keywords.size(); ++i) {
+      if (a.keywords[i].name != b.keywords[i].name || !equal_ptr(a.keywords[i].value, b.keywords[i].value)) {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool operator()(const Range& a, const Range& b) const {
+    return equal_ptr(a.lo, b.lo) && equal_ptr(a.hi, b.hi) && equal_ptr(a.step, b.step);
+  }
+  bool operator()(const MatrixSubscript& a, const MatrixSubscript& b) const {
+    return equal_ptr(a.base, b.base) && equal_ptr(a.row, b.row) && equal_ptr(a.col, b.col);
   }
   bool operator()(const Index& a, const Index& b) const {
     return equal_ptr(a.base, b.base) && equal_ptr(a.index, b.index);
@@ -223,6 +246,10 @@ class Dumper {
   }
   static std::string head(const Call& c) { return "call " + c.callee; }
   static std::string head(const Index&) { return "index"; }
+  static std::string head(const MatrixSubscript&) { return "subscript2"; }
+  static std::string head(const Range& r) {
+    return std::string("range") + (r.lo ? " lo" : "") + (r.hi ? " hi" : "") + (r.step ? " step" : "");
+  }
   static std::string head(const Slice& s) {
     return std::string("slice") + (s.lo ? " lo" : "") + (s.hi ? " hi" : "") + (s.step ? " step" : "");
   }
@@ -245,7 +272,23 @@ class Dumper {
     expr(*b.rhs, i);
   }
   void children(const Compare& c, int i) { all(c.operands, i); }
-  void children(const Call& c, int i) { all(c.args, i); }
+  void children(const Call& c, int i) {
+    all(c.args, i);
+    for (const Keyword& k : c.keywords) {
+      out += std::string(static_cast<std::size_t>(i) * 2, ' ') + k.name + "=\n";
+      expr(*k.value, i + 1);
+    }
+  }
+  void children(const Range& r, int i) {
+    for (const ExprPtr* e : {&r.lo, &r.hi, &r.step}) {
+      if (*e) expr(**e, i);
+    }
+  }
+  void children(const MatrixSubscript& m, int i) {
+    expr(*m.base, i);
+    expr(*m.row, i);
+    expr(*m.col, i);
+  }
   void children(const Index& x, int i) {
     expr(*x.base, i);
     expr(*x.index, i);
@@ -303,7 +346,15 @@ struct CloneNode {
     return Binary{b.op, clone_ptr(b.lhs), clone_ptr(b.rhs)};
   }
   Node operator()(const Compare& c) const { return Compare{clone_list(c.operands), c.ops}; }
-  Node operator()(const Call& c) const { return Call{c.callee, c.callee_span, clone_list(c.args)}; }
+  Node operator()(const Call& c) const {
+    Call out{c.callee, c.callee_span, clone_list(c.args), {}};
+    for (const Keyword& k : c.keywords) out.keywords.push_back(Keyword{k.name, k.span, clone_ptr(k.value)});
+    return out;
+  }
+  Node operator()(const Range& r) const { return Range{clone_ptr(r.lo), clone_ptr(r.hi), clone_ptr(r.step)}; }
+  Node operator()(const MatrixSubscript& m) const {
+    return MatrixSubscript{clone_ptr(m.base), clone_ptr(m.row), clone_ptr(m.col)};
+  }
   Node operator()(const Index& x) const { return Index{clone_ptr(x.base), clone_ptr(x.index)}; }
   Node operator()(const Slice& s) const {
     return Slice{clone_ptr(s.base), clone_ptr(s.lo), clone_ptr(s.hi), clone_ptr(s.step)};

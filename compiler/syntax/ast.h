@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "compiler/source/source_file.h"
+#include "compiler/types/type.h"
 
 namespace rv::syntax {
 
@@ -59,10 +60,17 @@ struct Compare {
   std::vector<ExprPtr> operands;
   std::vector<CompareOp> ops;
 };
+// `axis=1` in `norm(p, axis=1)`: the one keyword argument the language has.
+struct Keyword {
+  std::string name;
+  SourceSpan span;  // of `name=`
+  ExprPtr value;
+};
 struct Call {
   std::string callee;  // "exp"; "np.exp" when written with a module prefix
   SourceSpan callee_span;
   std::vector<ExprPtr> args;
+  std::vector<Keyword> keywords;  // after the positional arguments
 };
 struct Index {
   ExprPtr base, index;
@@ -70,6 +78,14 @@ struct Index {
 struct Slice {
   ExprPtr base, lo, hi;  // lo and hi may be null (`v[:3]`, `v[2:]`)
   ExprPtr step;          // `v[0:9:3]`; null for every element
+};
+// `lo:hi:step` as one subscript of a MatrixSubscript (nowhere else).
+struct Range {
+  ExprPtr lo, hi, step;  // each may be null
+};
+// `m[row, col]`: each subscript an index expression or a Range.
+struct MatrixSubscript {
+  ExprPtr base, row, col;
 };
 // `if c1 then v1 elif c2 then v2 else otherwise`
 struct Conditional {
@@ -86,8 +102,8 @@ struct ErrorExpr {};
 struct Expr {
   SourceSpan span;
   int depth = 1;  // height of this subtree (bounded by kMaxTreeDepth)
-  std::variant<NumberLit, BoolLit, Name, Unary, Binary, Compare, Call, Index, Slice,
-               Conditional, VectorLit, ErrorExpr>
+  std::variant<NumberLit, BoolLit, Name, Unary, Binary, Compare, Call, Index, Slice, Range,
+               MatrixSubscript, Conditional, VectorLit, ErrorExpr>
       node;
 
   template <class T>
@@ -140,9 +156,12 @@ struct Stmt {
 
 struct TypeName {
   std::string base;                   // "float", "int", "bool", or anything written
-  std::optional<std::string> length;  // text inside [...]; "" for `float[]`
+  std::optional<std::string> length;  // text inside [...]: "4", "5, 3"; "" for `float[]`
   SourceSpan span;
 };
+
+// The spelling of a declared type (`float[5, 3]` has base "float" and length "5, 3").
+TypeName type_name(const Type& type);
 
 struct Param {
   std::string name;

@@ -106,7 +106,31 @@ class ExprPrinter {
     out += c.callee;
     out += '(';
     list(c.args);
+    for (std::size_t i = 0; i < c.keywords.size(); ++i) {
+      if (i > 0 || !c.args.empty()) out += ", ";
+      out += c.keywords[i].name + "=";
+      print(*c.keywords[i].value, kConditional);
+    }
     out += ')';
+  }
+
+  void node(const Range& r) {
+    if (r.lo) print(*r.lo, kConditional);
+    out += ':';
+    if (r.hi) print(*r.hi, kConditional);
+    if (r.step) {
+      out += ':';
+      print(*r.step, kConditional);
+    }
+  }
+
+  void node(const MatrixSubscript& m) {
+    print(*m.base, kPostfix);
+    out += '[';
+    print(*m.row, kConditional);
+    out += ", ";
+    print(*m.col, kConditional);
+    out += ']';
   }
 
   void node(const Index& x) {

@@ -102,6 +102,7 @@ Proposal OfflineOperator::initialise(const OperatorRequest& r) {
     g.max_components = 3;
     g.if_statement_probability = 0.1;
     g.geometry = false;  // the proposals of a seed stay what they were before the geometry built-ins
+    g.arrays = false;    // ... and before matrices and masks
     for (int k = 0; k < kDraws; ++k) {
       syntax::Program p = random_program(*schema_, rng.next(), g);
       p.name = fmt::format("random_{}_{}", r.generation, r.slot);

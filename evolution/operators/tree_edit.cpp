@@ -176,7 +176,7 @@ ExprPtr name(const std::string& n) {
 
 ExprPtr call(const std::string& callee, std::vector<ExprPtr> args) {
   auto e = std::make_unique<Expr>();
-  e->node = Call{callee, {}, std::move(args)};
+  e->node = Call{callee, {}, std::move(args), {}};
   return e;
 }
 
@@ -204,8 +204,7 @@ void ensure_input(Program& p, const SchemaVariable& v) {
   }
   Param param;
   param.name = v.name;
-  param.type.base = v.type.kind == ScalarKind::Int ? "int" : v.type.kind == ScalarKind::Bool ? "bool" : "float";
-  if (v.type.is_vector()) param.type.length = std::to_string(v.type.length);
+  param.type = syntax::type_name(v.type);
   p.params.push_back(std::move(param));
 }
 

@@ -124,6 +124,18 @@ expect 2 "eval with a missing input" -- "$rv" eval "$ex/box13_revolve_driving.rv
 contains err "reads \`collision\`, which is missing" "missing input message"
 printf '{"speed": 9.5, "collision": false, "min_pos": 0, "action_list": [0, 0], "warp": 1}' > "$tmp/bad.json"
 expect 2 "eval with a wrong array length" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/bad.json"
+# a matrix input given as rows or flat, and a matrix of the wrong shape
+hand=tests/golden/schemas/hand.toml
+grasp=tests/golden/pass/matrices.rv
+printf '{"fingertips": [[0,0,0],[0.01,0,0],[1,1,1],[0,0.02,0],[2,0,0]], "object_pose": [0,0,0,1,0,0,0], "contact_points": [[0,0,0],[0,0,0],[0,0,0],[0,0,0]]}' > "$tmp/rows.json"
+expect 0 "eval a matrix input given as rows" -- "$rv" eval "$grasp" --schema "$hand" --input "$tmp/rows.json"
+contains out "touching = 0.6" "three fingertips of five are near"
+printf '{"fingertips": [0,0,0,0.01,0,0,1,1,1,0,0.02,0,2,0,0], "object_pose": [0,0,0,1,0,0,0], "contact_points": [0,0,0,0,0,0,0,0,0,0,0,0]}' > "$tmp/flat.json"
+expect 0 "eval a matrix input given flat" -- "$rv" eval "$grasp" --schema "$hand" --input "$tmp/flat.json"
+contains out "touching = 0.6" "the flat form is the same matrix"
+printf '{"fingertips": [[0,0],[0,0],[0,0],[0,0],[0,0]], "object_pose": [0,0,0,1,0,0,0], "contact_points": [0,0,0,0,0,0,0,0,0,0,0,0]}' > "$tmp/badrows.json"
+expect 2 "eval a matrix of the wrong shape" -- "$rv" eval "$grasp" --schema "$hand" --input "$tmp/badrows.json"
+contains err "or of 5 rows of 3" "the shape error names the rows"
 printf 'not json' > "$tmp/garbage.json"
 expect 2 "eval with malformed JSON" -- "$rv" eval "$ex/box13_revolve_driving.rv" --input "$tmp/garbage.json"
 printf '{"observation": [1.5]}' > "$tmp/slice.json"

@@ -29,23 +29,30 @@ int program_count() {
   return env ? std::atoi(env) : 300;
 }
 
-TEST_CASE("the generator produces programs that check, geometry built-ins among them") {
+// The forms the checker writes out in element operations, which the engine
+// comparisons below must meet.
+const char* const kWrittenOut[] = {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(",
+                                   "quat_rotate(", "quat_to_matrix(", "transform(", "reshape(", "axis=",
+                                   "any(", "all(", "count(", "where(", "argmin(", "argmax(", "with_element(",
+                                   "], [", ", 0]", "not (", " and ", "[:, "};
+
+TEST_CASE("the generator produces programs that check, geometry, matrices and masks among them") {
   std::map<std::string, int> drawn;
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (uint64_t seed = 0; seed < 400; ++seed) {
       FrontendResult r = check_generated(schema, seed);
       REQUIRE_MESSAGE(r.ok(), schema.name << " seed " << seed << "\n" << r.source->text());
-      for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate("}) {
+      for (const char* f : kWrittenOut) {
         if (r.source->text().find(f) != std::string::npos) ++drawn[f];
       }
       if (std::regex_search(r.source->text(), std::regex(R"(\[-?[0-9]+:-?[0-9]+:2\])"))) ++drawn["strided slice"];
     }
   }
-  for (const char* f : {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(", "quat_rotate(",
-                        "strided slice"}) {
+  for (const char* f : kWrittenOut) {
     CAPTURE(f);
     CHECK(drawn[f] > 0);  // so the engine comparisons below run it
   }
+  CHECK(drawn["strided slice"] > 0);
 }
 
 void compare_engines(const Schema& schema, uint64_t seed, std::mt19937_64& rng) {

@@ -24,24 +24,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Evaluates `expr` (a float expression over speed and episode_step_counter)
-// with both engines at both levels, requires agreement, returns the value.
 double eval(const std::string& expr, double speed = 0.0, double steps = 0.0) {
-  FrontendResult r = check("reward r for driving(speed: float, episode_step_counter: int) {\n"
-                           "    component c = " + expr + "\n}\n",
-                           [] { FrontendOptions o; o.lint = false; return o; }());
-  REQUIRE_MESSAGE(r.ok(), expr);
-  std::vector<double> slots(19, 0.0);
-  slots[6] = speed;
-  slots[17] = steps;
-  Interpreter interp(*r.checked);
-  std::vector<double> want(2), a(2), b(2);
-  interp.evaluate(slots, want);
-  compile_reward(*r.checked, {OptLevel::O0}).evaluate(slots.data(), a.data());
-  compile_reward(*r.checked, {OptLevel::O2}).evaluate(slots.data(), b.data());
-  CHECK_MESSAGE(same_value(want[1], a[1]), expr);
-  CHECK_MESSAGE(same_value(want[1], b[1]), expr);
-  return want[1];
+  return eval_on_driving(expr, speed, steps);
 }
 
 TEST_CASE("geometry built-ins: hand-computed values, and quat_rotate as MuJoCo's mju_rotVecQuat") {

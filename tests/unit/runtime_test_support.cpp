@@ -7,6 +7,11 @@
 #include "compiler/generate/random_program.h"
 #include "compiler/syntax/printer.h"
 #include "envs/schemas.h"
+#include "runtime/interp/interpreter.h"
+#include "runtime/jit/compiled_reward.h"
+#include "tests/unit/test_support.h"
+
+#include <doctest/doctest.h>
 
 namespace rv::test {
 
@@ -87,5 +92,24 @@ uint64_t ulp_distance(double a, double b) {
   std::memcpy(&y, &b, 8);
   return static_cast<uint64_t>(x > y ? x - y : y - x);
 }
+
+double eval_on_driving(const std::string& expr, double speed, double steps) {
+  FrontendResult r = check("reward r for driving(speed: float, episode_step_counter: int) {\n"
+                           "    component c = " + expr + "\n}\n",
+                           [] { FrontendOptions o; o.lint = false; return o; }());
+  REQUIRE_MESSAGE(r.ok(), expr);
+  std::vector<double> slots(19, 0.0);
+  slots[6] = speed;
+  slots[17] = steps;
+  Interpreter interp(*r.checked);
+  std::vector<double> want(2), a(2), b(2);
+  interp.evaluate(slots, want);
+  compile_reward(*r.checked, {OptLevel::O0}).evaluate(slots.data(), a.data());
+  compile_reward(*r.checked, {OptLevel::O2}).evaluate(slots.data(), b.data());
+  CHECK_MESSAGE(same_value(want[1], a[1]), expr);
+  CHECK_MESSAGE(same_value(want[1], b[1]), expr);
+  return want[1];
+}
+
 
 }  // namespace rv::test

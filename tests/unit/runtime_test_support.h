@@ -32,4 +32,9 @@ bool same_value(double a, double b);
 // Distance in units in the last place (both finite), huge when signs differ.
 uint64_t ulp_distance(double a, double b);
 
+// Evaluates `expr` (a float expression over the driving task's speed and
+// episode_step_counter) with the interpreter and the JIT at O0 and O2,
+// requires agreement bit for bit, and returns the value.
+double eval_on_driving(const std::string& expr, double speed = 0.0, double steps = 0.0);
+
 }  // namespace rv::test
