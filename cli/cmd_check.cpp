@@ -51,9 +51,13 @@ std::string summary(const FrontendResult& r, const std::string& file) {
   std::string counts = std::to_string(e) + (e == 1 ? " error" : " errors");
   if (w > 0) counts += ", " + std::to_string(w) + (w == 1 ? " warning" : " warnings");
   if (e > 0) return file + ": " + counts;
-  std::string what = r.checked ? "reward " + r.checked->name + " for " + r.checked->env + ", " +
-                                     std::to_string(r.checked->components.size()) + " components"
-                               : "";
+  std::string what;
+  if (r.checked) {
+    const auto& cs = r.checked->components;
+    bool success = !cs.empty() && cs.back().is_success;
+    what = "reward " + r.checked->name + " for " + r.checked->env + ", " +
+           std::to_string(cs.size() - (success ? 1 : 0)) + " components" + (success ? " and a success output" : "");
+  }
   return file + ": ok (" + what + (w > 0 ? "; " + std::to_string(w) + (w == 1 ? " warning" : " warnings") : "") + ")";
 }
 

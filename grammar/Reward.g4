@@ -32,7 +32,7 @@ totalStmt     : TOTAL ASSIGN expr ;
 ifStmt        : IF expr block elifClause* elseClause? ;
 elifClause    : (ELIF | ELSE IF) expr block ;
 elseClause    : ELSE block ;
-assignStmt    : IDENT ASSIGN expr ;                       // error production
+assignStmt    : IDENT (LBRACKET element=expr RBRACKET)? ASSIGN value=expr ;  // `success = c`; else an error production
 accumulateStmt: (IDENT | TOTAL | REWARD) op=(PLUS_ASSIGN | MINUS_ASSIGN | STAR_ASSIGN | SLASH_ASSIGN) expr ;  // error production
 reservedStmt  : LET word=(REWARD | TOTAL | COMPONENT) ASSIGN expr  // error production: a keyword as a name
               | word=REWARD ASSIGN expr

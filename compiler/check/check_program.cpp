@@ -29,6 +29,7 @@ std::optional<checked::Program> Checker::run() {
   header();
   block(program_.body);
   finish();
+  attach_success();
   if (diags_.has_errors()) return std::nullopt;
   return std::move(out_);
 }
@@ -151,6 +152,8 @@ void Checker::statement(const syntax::Stmt& s) {
     component_stmt(*c);
   } else if (const auto* t = s.as<syntax::TotalStmt>()) {
     total_stmt(*t, s.span);
+  } else if (const auto* u = s.as<syntax::SuccessStmt>()) {
+    success_stmt(*u);
   } else if (const auto* i = s.as<syntax::IfStmt>()) {
     if_stmt(*i, s.span);
   }
@@ -185,6 +188,50 @@ void Checker::total_stmt(const syntax::TotalStmt& s, SourceSpan span) {
   }
   if (value) value = to_float(std::move(value));
   define_total(std::move(value), span);
+}
+
+// `success = c`: once, at the top level, a bool.
+void Checker::success_stmt(const syntax::SuccessStmt& s) {
+  ExprPtr value = expr(*s.value);
+  if (scopes_.size() > 1) {
+    diags_.error("RV2015", s.name_span, "`success` is set inside an `if`")
+        .help("set it once, outside: `success = if c then a else b`, or combine the conditions with `and`/`or`");
+    return;
+  }
+  if (success_span_) {
+    diags_.error("RV2015", s.name_span, "`success` is set twice")
+        .note(fmt::format("it is set on line {}; a program has one success output", success_span_->line));
+    return;
+  }
+  success_span_ = s.name_span;
+  if (value && !value->type.is_bool()) {
+    Diagnostic& d = diags_.error("RV2015", s.value->span, "`success` is a " + to_string(value->type) + ", not a bool");
+    if (value->type.is_mask()) d.help("reduce the mask: `all(m)` (every element) or `any(m)` (some element)");
+    else d.help("compare: `success = latch_angle > 1.35`, say");
+    return;
+  }
+  success_ = std::move(value);
+}
+
+// The success output becomes the last component, 1.0 or 0.0, after the
+// total has been summed (it is no reward term).
+void Checker::attach_success() {
+  if (!success_span_) return;
+  for (const checked::Component& c : out_.components) {
+    if (c.name == "success") {
+      diags_.error("RV2015", c.span, "a component is named `success` beside the success output")
+          .note(fmt::format("the success output is set on line {}; its statistics go by the name `success`",
+                            success_span_->line))
+          .help("rename the component, such as `success_bonus`");
+      return;
+    }
+  }
+  if (!success_) return;
+  SourceSpan span = *success_span_;
+  NodeBuilder g(span);
+  ExprPtr value = g.call(BuiltinId::ToFloat, Type::float_(), NodeBuilder::one(std::move(success_)));
+  uint32_t local = add_local("success", checked::LocalKind::Component, std::move(value), span);
+  out_.components.push_back(checked::Component{"success", local, span, true});
 }
 
 // ------------------------------------------------------------------ scopes

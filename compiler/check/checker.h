@@ -61,6 +61,8 @@ class Checker {
   std::unordered_map<std::string, SourceSpan> defined_anywhere_;  // first definition of each name
   std::unordered_map<std::string, SourceSpan> branch_only_;       // lets stuck inside an if
   bool writes_reward_ = false;  // some statement defines a component or the total
+  ExprPtr success_;             // the `success = c` value, a bool
+  std::optional<SourceSpan> success_span_;
 
   // ---- program and statements (check_program.cpp)
   void header();
@@ -72,6 +74,8 @@ class Checker {
   void let_stmt(const syntax::LetStmt& s);
   void component_stmt(const syntax::ComponentStmt& s);
   void total_stmt(const syntax::TotalStmt& s, SourceSpan span);
+  void success_stmt(const syntax::SuccessStmt& s);
+  void attach_success();
   void if_stmt(const syntax::IfStmt& s, SourceSpan span);
   Scope branch(const syntax::Block& block);
   void merge_branches(std::vector<ExprPtr>& conditions, std::vector<Scope>& branches,

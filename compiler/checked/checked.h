@@ -10,7 +10,8 @@
 //   - chained comparisons are `and`s of pairwise comparisons;
 //   - a program is a list of locals in evaluation order, the components
 //     (names pointing at locals), and the total (the sum of the components
-//     when the source omits `total`).
+//     when the source omits `total`); a `success = c` output is one more
+//     component, last, named "success" and flagged, holding 1.0 or 0.0.
 #pragma once
 
 #include <cstdint>
@@ -87,6 +88,9 @@ struct Component {
   std::string name;
   uint32_t local = 0;
   SourceSpan span;
+  // The `success = c` output: always last, 1.0 or 0.0, not part of the
+  // total. Engines write it as they write components.
+  bool is_success = false;
 };
 
 struct Program {

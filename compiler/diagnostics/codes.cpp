@@ -197,7 +197,8 @@ compiled: literals, `let` names bound to such constants, and arithmetic on
 them (`+ - * //`, `len(v)`). A computed index such as `v[int(speed)]` is not
 allowed; it could fall outside the vector at run time.)"},
     {"RV2009", E, "subscript of a value that is not a vector",
-     R"(Only vectors (float[N]) can be indexed or sliced.)"},
+     R"(Only vectors (float[N]), matrices (float[N, M]) and masks can be indexed or
+sliced.)"},
     {"RV2010", E, "component is not a number",
      R"(A component is a scalar reward term: a float (or an int, converted to
 float). A bool or a vector cannot be a component; convert it, e.g.
@@ -210,11 +211,17 @@ float). A bool or a vector cannot be a component; convert it, e.g.
 have at least one element.)"},
     {"RV2013", E, "invalid vector literal",
      R"(A vector literal `[a, b, c]` needs at least one element, and its elements
-must be numeric scalars; it has type float[N].)"},
+must be numeric scalars (a float[N]), bools (a mask bool[N]), or rows of
+one length (a matrix float[N, M]).)"},
     {"RV2014", E, "invalid type",
-     R"(Types are `float`, `int`, `bool` and `float[N]` with a positive integer N.
+     R"(Types are `float`, `int`, `bool`, `float[N]` and `float[N, M]` with positive integers.
 Python types such as `list`, `np.ndarray` or `float[]` are not types here; the
 environment's schema gives each variable's exact type.)"},
+    {"RV2015", E, "invalid success output",
+     R"(`success = c` says whether the task is done at this step, beside the
+reward: `c` is a bool (reduce a mask with `all` or `any`), set once, outside
+any `if` (write `success = if a then b else c` instead). Its statistics go by
+the name `success`, so no component may have that name too.)"},
     // ------------------------------------------------------------ lints
     {"RV3001", W, "transform scaled by a bare literal",
      R"(A transform such as exp, sigmoid, tanh or softplus is scaled by a literal,
@@ -242,6 +249,10 @@ temperature that is defined but not applied is a common mistake).)"},
 same, but its per-component statistics, and so the feedback the LLM reads
 after training, are empty. Name the reward's terms with `component` and
 let the total sum them (or combine them in `total`).)"},
+    {"RV3007", W, "success can never be true",
+     R"(The program's `success = c` follows from constants alone and is false, so
+every step and every episode counts as a failure and the success rate in the
+statistics and the feedback is 0 whatever the policy does.)"},
     // ------------------------------------------------------------ schemas
     {"RV4001", E, "schema is not valid TOML",
      R"(An environment schema file could not be parsed as TOML. The message gives

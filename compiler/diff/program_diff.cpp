@@ -32,7 +32,7 @@ namespace {
 
 using namespace syntax;
 
-enum class DefKind { Let, Component, Total };
+enum class DefKind { Let, Component, Total, Success };
 
 struct Definition {
   DefKind kind;
@@ -138,6 +138,9 @@ void collect_block(const Block& b, Definitions& defs, std::vector<std::string>& 
     } else if (const auto* t = s.as<TotalStmt>()) {
       name = "total";
       defs[name] = from_expr(DefKind::Total, *t->value);
+    } else if (const auto* u = s.as<SuccessStmt>()) {
+      name = "success";
+      defs[name] = from_expr(DefKind::Success, *u->value);
     } else if (const auto* i = s.as<IfStmt>()) {
       collect_if(*i, defs, order);
       continue;

@@ -86,6 +86,7 @@ class Generator {
     if (chance(opt_.explicit_total_probability)) {
       p.body.statements.push_back(stmt(TotalStmt{gen_float(opt_.max_depth)}));
     }
+    if (opt_.arrays && chance(0.25)) p.body.statements.push_back(stmt(SuccessStmt{gen_bool(opt_.max_depth), {}}));
     return p;
   }
 

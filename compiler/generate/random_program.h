@@ -39,7 +39,7 @@ struct GeneratorOptions {
   // Draw matrices (reshape, literals, subscripts, row broadcasting, axis
   // reductions, quat_to_matrix, transform) and masks (elementwise
   // comparisons, and/or/not, any, all, count, where), argmin, argmax and
-  // with_element.
+  // with_element, and a `success = c` output.
   bool arrays = true;
 };
 

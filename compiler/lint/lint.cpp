@@ -1,6 +1,8 @@
 #include "compiler/lint/lint.h"
 
+#include <algorithm>
 #include <functional>
+#include <optional>
 #include <set>
 
 namespace rv {
@@ -40,6 +42,7 @@ class Linter {
     ignored_components();
     unused_lets();
     no_components();
+    success_never_true();
   }
 
  private:
@@ -132,7 +135,7 @@ class Linter {
   void constant_components() {
     std::vector<bool> reads = locals_reading_inputs();
     for (const checked::Component& c : p_.components) {
-      if (!reads[c.local]) {
+      if (!reads[c.local] && !c.is_success) {
         diags_.warning("RV3003", c.span, "component `" + c.name + "` is constant")
             .note("it reads no input, so it adds the same value at every step");
       }
@@ -158,7 +161,7 @@ class Linter {
     if (p_.total_is_sum || !p_.total) return;
     std::vector<bool> seen = reachable_from_total();
     for (const checked::Component& c : p_.components) {
-      if (!seen[c.local]) {
+      if (!seen[c.local] && !c.is_success) {
         diags_.warning("RV3004", c.span, "component `" + c.name + "` is not used by `total`")
             .help("use it in `total`, omit `total` to sum the components, or make it a `let`");
       }
@@ -168,9 +171,65 @@ class Linter {
   // A reward given by `total` alone: nothing for the statistics and the
   // feedback to break down.
   void no_components() {
-    if (!p_.components.empty() || !p_.total) return;
+    bool terms = std::any_of(p_.components.begin(), p_.components.end(), [](const auto& c) { return !c.is_success; });
+    if (terms || !p_.total) return;
     diags_.warning("RV3006", p_.total->span, "the reward has no components: its statistics and feedback will be empty")
         .help("name its terms, `component NAME = ...`, and let the total sum them");
+  }
+
+  // The value of a bool or number known from constants alone, if it is.
+  std::optional<double> constant(const Expr& e, int depth = 0) const {
+    if (depth > 64) return std::nullopt;
+    auto arg = [&](std::size_t i) { return constant(*e.args[i], depth + 1); };
+    switch (e.op) {
+      case Op::Const:
+        return e.type.kind == ScalarKind::Bool ? (e.bvalue ? 1.0 : 0.0)
+               : e.type.kind == ScalarKind::Int ? static_cast<double>(e.ivalue) : e.fvalue;
+      case Op::Local: return p_.locals[e.local].value ? constant(*p_.locals[e.local].value, depth + 1) : std::nullopt;
+      case Op::IntToFloat: return arg(0);
+      case Op::Neg: if (auto a = arg(0)) return -*a; return std::nullopt;
+      case Op::Not: if (auto a = arg(0)) return *a == 0.0 ? 1.0 : 0.0; return std::nullopt;
+      case Op::Call: if (e.builtin == BuiltinId::ToFloat) return arg(0); return std::nullopt;
+      case Op::Select: {
+        auto c = arg(0);
+        if (!c) return std::nullopt;
+        return *c != 0.0 ? arg(1) : arg(2);
+      }
+      case Op::And: case Op::Or: {
+        auto a = arg(0), b = arg(1);
+        bool is_and = e.op == Op::And;
+        if (a && b) return is_and ? double(*a != 0.0 && *b != 0.0) : double(*a != 0.0 || *b != 0.0);
+        for (const auto& x : {a, b}) {  // false and ..., true or ...
+          if (x && (*x != 0.0) != is_and) return is_and ? 0.0 : 1.0;
+        }
+        return std::nullopt;
+      }
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: {
+        auto a = arg(0), b = arg(1);
+        if (!a || !b) return std::nullopt;
+        switch (e.op) {
+          case Op::Lt: return double(*a < *b);
+          case Op::Le: return double(*a <= *b);
+          case Op::Gt: return double(*a > *b);
+          case Op::Ge: return double(*a >= *b);
+          case Op::Eq: return double(*a == *b);
+          default: return double(*a != *b);
+        }
+      }
+      default: return std::nullopt;
+    }
+  }
+
+  void success_never_true() {
+    for (const checked::Component& c : p_.components) {
+      if (!c.is_success) continue;
+      std::optional<double> v = constant(*p_.locals[c.local].value);
+      if (v && *v == 0.0) {
+        diags_.warning("RV3007", c.span, "`success` can never be true")
+            .note("its value follows from constants alone and is false, so every episode counts as failed")
+            .help("compare a task variable, such as `success = door_hinge_angle > 1.35`");
+      }
+    }
   }
 
   void unused_lets() {

@@ -255,7 +255,12 @@ class AstBuilder {
     }
     if (RP::ReservedStmtContext* r = ctx->reservedStmt()) return reserved_stmt(r);
     if (RP::AccumulateStmtContext* a = ctx->accumulateStmt()) return accumulate_stmt(a);
-    return assign_stmt(ctx->assignStmt());
+    RP::AssignStmtContext* a = ctx->assignStmt();
+    if (a->IDENT()->getText() == "success" && !a->element) {
+      /// assignStmt : IDENT ASSIGN expr ; with IDENT `success`
+      return SuccessStmt{expr(a->value), token_span(a->IDENT()->getSymbol())};
+    }
+    return assign_stmt(a);
   }
 
   /// reservedStmt : LET word=(REWARD | TOTAL | COMPONENT) ASSIGN expr | word=REWARD ASSIGN expr ;
@@ -303,11 +308,28 @@ class AstBuilder {
   LetStmt assign_stmt(RP::AssignStmtContext* ctx) {
     std::string name = ctx->IDENT()->getText();
     SourceSpan at = token_span(ctx->IDENT()->getSymbol());
+    if (ctx->element) {  // `v[2] = 0.0`, or a dictionary's `d["speed"] = ...`
+      std::string i = ctx->element->getText();
+      bool integer = !i.empty() && i.find_first_not_of("-0123456789") == std::string::npos;
+      if (!integer) {
+        diags_.error("RV0101", token_span(ctx->LBRACKET()->getSymbol()), "unexpected `[`")
+            .help("there are no dictionaries; define each reward term with `component NAME = ...`");
+        LetStmt let{name + "[" + i + "]", at, expr(ctx->value)};
+        let.from_assignment = true;
+        return let;
+      }
+      diags_.error("RV0106", SourceSpan::cover(at, ctx_span(ctx->element)), "`" + name + "[" + i + "] = ...`: vectors are values, not storage")
+          .help("write a new vector with the element replaced: `let " + name + "_2 = with_element(" + name + ", " + i + ", ...)`")
+          .note("names are defined once and cannot be reassigned");
+      LetStmt let{name + "[" + i + "]", at, expr(ctx->value)};
+      let.from_assignment = true;
+      return let;
+    }
     diags_.error("RV0106", at, "`" + name + " = ...` assigns without `let`")
         .suggest("let " + name, "introduce the name with `let " + name + " = ...` (or `component " +
                                     name + " = ...` for a reward term)")
         .note("names are defined once and cannot be reassigned");
-    LetStmt let{name, at, expr(ctx->expr())};
+    LetStmt let{name, at, expr(ctx->value)};
     let.from_assignment = true;
     return let;
   }

@@ -141,6 +141,9 @@ struct EqualStmt {
   bool operator()(const TotalStmt& a, const TotalStmt& b) const {
     return equal_ptr(a.value, b.value);
   }
+  bool operator()(const SuccessStmt& a, const SuccessStmt& b) const {
+    return equal_ptr(a.value, b.value);
+  }
   bool operator()(const IfStmt& a, const IfStmt& b) const {
     if (!equal_list(a.conditions, b.conditions) || a.blocks.size() != b.blocks.size()) {
       return false;
@@ -217,6 +220,9 @@ class Dumper {
     } else if (const auto* t = s.as<TotalStmt>()) {
       line(indent, "total");
       expr(*t->value, indent + 1);
+    } else if (const auto* u = s.as<SuccessStmt>()) {
+      line(indent, "success");
+      expr(*u->value, indent + 1);
     } else if (const auto* i = s.as<IfStmt>()) {
       for (std::size_t k = 0; k < i->conditions.size(); ++k) {
         line(indent, k == 0 ? "if" : "elif");

@@ -138,6 +138,12 @@ struct ComponentStmt {
 struct TotalStmt {
   ExprPtr value;
 };
+// `success = c`: whether the task is done at this step, beside the reward.
+// `success` is not a keyword: a program may still name a `let` so.
+struct SuccessStmt {
+  ExprPtr value;
+  SourceSpan name_span;
+};
 // `if c1 { ... } elif c2 { ... } else { ... }`
 struct IfStmt {
   std::vector<ExprPtr> conditions;
@@ -147,7 +153,7 @@ struct IfStmt {
 
 struct Stmt {
   SourceSpan span;
-  std::variant<LetStmt, ComponentStmt, TotalStmt, IfStmt> node;
+  std::variant<LetStmt, ComponentStmt, TotalStmt, SuccessStmt, IfStmt> node;
   Comments comments;
 
   template <class T>

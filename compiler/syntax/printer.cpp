@@ -234,6 +234,8 @@ class ProgramPrinter {
       out += "component " + c->name + " = " + print_expr(*c->value);
     } else if (const auto* t = s.as<TotalStmt>()) {
       out += "total = " + print_expr(*t->value);
+    } else if (const auto* u = s.as<SuccessStmt>()) {
+      out += "success = " + print_expr(*u->value);
     } else if (const auto* i = s.as<IfStmt>()) {
       if_statement(*i, level);
     }

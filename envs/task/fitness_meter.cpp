@@ -42,6 +42,8 @@ void FitnessMeter::observe(const Env& env, StepResult r) {
   if (condition_) {
     condition_->evaluate(slots_.data(), out_.data());
     success_ = out_[0] != 0.0;
+  } else if (value_->has_success_output()) {  // the fitness program's own `success = c`
+    success_ = out_[value_->output_count() - 1] != 0.0;
   }
 }
 

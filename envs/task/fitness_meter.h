@@ -3,7 +3,8 @@
 // value program evaluated after every step on the task's variables and the
 // episode variables, aggregated over the episode (mean, sum, final, min or
 // max, divided by `divide_by`), and replaced by `otherwise` when the
-// episode must succeed and did not. Fitness never reads the reward, only
+// episode must succeed and did not. Success is episode.success_when, or
+// else the fitness program's own `success = c` output, at the last step. Fitness never reads the reward, only
 // what the policy did; the same meter serves every task, built-in or not.
 #pragma once
 

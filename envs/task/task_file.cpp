@@ -241,8 +241,9 @@ void check_spec(const TaskSpec& spec, const std::string& shown, Diagnostics& dia
   if (spec.fitness.value.empty() == spec.fitness.program.empty()) {
     fail("fitness", "the fitness needs exactly one of fitness.value (an expression) and fitness.program (a file)");
   }
-  if (spec.fitness.only_on_success && spec.episode.success_when.empty()) {
-    fail("fitness.only_on_success", "fitness.only_on_success needs episode.success_when");
+  if (spec.fitness.only_on_success && spec.episode.success_when.empty() && spec.fitness.program.empty()) {
+    fail("fitness.only_on_success", "fitness.only_on_success needs episode.success_when, or a fitness.program "
+                                    "with a `success = c` output");
   }
   if (spec.simulator.kind == "mujoco" && spec.mujoco.model.empty()) fail("simulator.kind", "a mujoco task needs mujoco.model");
   check_actions(spec, shown, diags);

@@ -200,7 +200,15 @@ std::optional<CheckedTaskPrograms> check_task_programs(const TaskSpec& spec, Dia
   bool ok = true;
   auto none = [](const FrontendResult&, bool&) {};
   const FitnessSpec& f = spec.fitness;
-  p.fitness = f.value.empty() ? file_program(spec, episode, f.program, spec.fitness_program, diags, ok, none)
+  auto success_source = [&](const FrontendResult& r, bool& fits) {
+    const auto& cs = r.checked->components;
+    if (!f.only_on_success || !spec.episode.success_when.empty() || (!cs.empty() && cs.back().is_success)) return;
+    diags.error("RV5005", value_span(spec, "fitness.only_on_success"),
+                "fitness.only_on_success needs episode.success_when, or a `success = c` output in " + f.program)
+        .set_file(spec.shown + "/task.toml");
+    fits = false;
+  };
+  p.fitness = f.value.empty() ? file_program(spec, episode, f.program, spec.fitness_program, diags, ok, success_source)
                               : check_expression(spec, episode, "fitness.value", f.value, false, diags, ok);
   if (!spec.episode.success_when.empty()) {
     p.success = check_expression(spec, episode, "episode.success_when", spec.episode.success_when, true, diags, ok);

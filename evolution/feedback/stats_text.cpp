@@ -50,6 +50,10 @@ double movement(const json& o) {
   return hi >= lo ? (hi - lo) / size : 0;
 }
 
+std::string percent(const json& share) {
+  return share.is_number() ? fmt::format("{:.1f}%", 100 * share.get<double>()) : "n/a";
+}
+
 std::vector<std::string> output_lines(const std::string& name, const json& o, const std::vector<std::size_t>& which,
                                       double still) {
   const json& run = o.value("run", json::object());
@@ -75,7 +79,9 @@ std::vector<std::string> output_lines(const std::string& name, const json& o, co
     }
   }
   double share = movement(o);
-  if (name != "total" && share <= still) {
+  if (name == "success") {  // the program's success output, 1.0 or 0.0 per step
+    lines.push_back(fmt::format("    -> success: true on {} of the steps over the run", percent(run.value("mean", json()))));
+  } else if (name != "total" && share <= still) {
     lines.push_back(fmt::format("    -> hardly moves: it changes by {:.1f}% of its size over training (threshold "
                                 "{:.0f}%), so training cannot optimise it as written",
                                 100 * share, 100 * still));

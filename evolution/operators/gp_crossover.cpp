@@ -34,6 +34,8 @@ Stmt copy_stmt(const Stmt& s) {
           out.node = ComponentStmt{n.name, {}, clone(*n.value)};
         } else if constexpr (std::is_same_v<T, TotalStmt>) {
           out.node = TotalStmt{clone(*n.value)};
+        } else if constexpr (std::is_same_v<T, SuccessStmt>) {
+          out.node = SuccessStmt{clone(*n.value), n.name_span};
         } else {
           IfStmt i;
           for (const ExprPtr& c : n.conditions) i.conditions.push_back(clone(*c));

@@ -69,6 +69,7 @@ void for_each_expr(Stmt& s, const std::function<void(ExprPtr&)>& fn) {
   if (auto* l = std::get_if<LetStmt>(&s.node)) fn(l->value);
   if (auto* c = std::get_if<ComponentStmt>(&s.node)) fn(c->value);
   if (auto* t = std::get_if<TotalStmt>(&s.node)) fn(t->value);
+  if (auto* u = std::get_if<SuccessStmt>(&s.node)) fn(u->value);
   if (auto* i = std::get_if<IfStmt>(&s.node)) {
     for (ExprPtr& c : i->conditions) fn(c);
     for (Block& b : i->blocks) for_each_in_block(b, fn);

@@ -54,8 +54,10 @@ class CompiledReward {
   CompiledReward& operator=(const CompiledReward&) = delete;
   ~CompiledReward();
 
-  // out[0] = total, out[1 + k] = component k.
+  // out[0] = total, out[1 + k] = component k; a `success = c` output is
+  // the last, named "success" (1.0 or 0.0).
   const std::vector<std::string>& output_names() const { return output_names_; }
+  bool has_success_output() const { return success_output_; }
   std::size_t output_count() const { return output_names_.size(); }
   uint32_t slot_count() const { return slot_count_; }
 
@@ -73,11 +75,12 @@ class CompiledReward {
  private:
   friend CompiledReward compile_reward(const checked::Program&, const CompileOptions&);
   CompiledReward(std::shared_ptr<jit::CodeBlock> code, std::vector<std::string> names,
-                 uint32_t slots);
+                 uint32_t slots, bool success_output);
 
   std::shared_ptr<jit::CodeBlock> code_;
   std::vector<std::string> output_names_;
   uint32_t slot_count_ = 0;
+  bool success_output_ = false;
   StepFn step_ = nullptr;
 };
 

@@ -299,9 +299,9 @@ CodeBlock::~CodeBlock() {
 // ------------------------------------------------------------------ handle
 
 CompiledReward::CompiledReward(std::shared_ptr<jit::CodeBlock> code, std::vector<std::string> names,
-                               uint32_t slots)
+                               uint32_t slots, bool success_output)
     : code_(std::move(code)), output_names_(std::move(names)), slot_count_(slots),
-      step_(code_->step) {}
+      success_output_(success_output), step_(code_->step) {}
 
 void CompiledReward::evaluate_batch(const double* in, double* out, int64_t n, int64_t stride) const {
   code_->batch_function()(in, out, n, stride);
@@ -318,12 +318,13 @@ CompiledReward compile_reward(const checked::Program& program, const CompileOpti
   jit::Engine& e = jit::Engine::get();
   std::vector<std::string> names{"total"};
   for (const checked::Component& c : program.components) names.push_back(c.name);
+  bool success = !program.components.empty() && program.components.back().is_success;
   std::string key = jit::cache_key(program, options);
   std::lock_guard<std::mutex> lock(e.mutex);
   if (auto it = e.cache.find(key); it != e.cache.end()) {
     if (std::shared_ptr<jit::CodeBlock> hit = it->second.lock()) {
       ++e.hits;
-      return CompiledReward(std::move(hit), std::move(names), program.slot_count);
+      return CompiledReward(std::move(hit), std::move(names), program.slot_count, success);
     }
   }
   std::shared_ptr<jit::CodeBlock> block = jit::compile_block(program, options);
@@ -331,7 +332,7 @@ CompiledReward compile_reward(const checked::Program& program, const CompileOpti
   for (auto it = e.cache.begin(); it != e.cache.end();) {  // drop entries of freed code
     it = it->second.expired() ? e.cache.erase(it) : std::next(it);
   }
-  return CompiledReward(std::move(block), std::move(names), program.slot_count);
+  return CompiledReward(std::move(block), std::move(names), program.slot_count, success);
 }
 
 std::string emit_llvm_ir(const checked::Program& program, const CompileOptions& options) {

@@ -84,6 +84,12 @@ contains out "simulator external" "external summary"
 expect 2 "no simulator for an external task" -- "$rv" rollout "$tmp/outside" -o "$tmp/x.rvtraj"
 expect 1 "task check reports a broken folder" -- "$rv" task check tests/golden/tasks/RV5007_actions_size
 contains err "task.toml:11:8: error[RV5007]: actions.size is 3" "diagnostic with its place"
+# fitness.only_on_success with its success from the fitness program's `success = c`, and without one
+cp -r tests/data/tasks/reacher_success "$tmp/nosuccess"
+grep -v "^    success = " tests/data/tasks/reacher_success/fitness.rv > "$tmp/nosuccess/fitness.rv"
+expect 0 "a fitness program's success output serves only_on_success" -- "$rv" task check tests/data/tasks/reacher_success
+expect 1 "only_on_success with no success anywhere" -- "$rv" task check "$tmp/nosuccess"
+contains err "needs episode.success_when, or a \`success = c\` output in fitness.rv" "the missing success is named"
 expect 2 "task check of a file" -- "$rv" task check examples/tasks/reacher/task.toml
 expect 0 "tasks lists a folder beside the built-ins" -- "$rv" tasks examples/tasks/reacher
 contains out "reacher" "folder listed"

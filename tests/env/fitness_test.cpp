@@ -4,6 +4,7 @@
 // expected values worked out by hand in the comments.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <deque>
 #include <vector>
 
@@ -124,6 +125,38 @@ TEST_CASE("the mean over episodes") {
   std::vector<double> s{0.5, 1.0, 0.0};
   CHECK(mean_fitness(s) == 0.5);
   CHECK(mean_fitness({}) == 0.0);
+}
+
+// A task whose success is its fitness program's own `success = c` output
+// (no episode.success_when): an episode that ends with the fingertip farther
+// than 10 cm from the target scores `otherwise`, -1.
+TEST_CASE("fitness: a fitness program's success output decides only_on_success") {
+  const std::string folder = std::string(REVOLVEC_SOURCE_DIR) + "/tests/data/tasks/reacher_success";
+  std::shared_ptr<const Task> task = load_task(folder);
+  std::unique_ptr<Env> env = make_env(folder);
+  FitnessMeter meter(task->spec(), task->programs());
+  const Schema& schema = *task->spec().schema;
+  uint32_t tip = schema.find("fingertip")->slot, goal = schema.find("target")->slot;
+  int successes = 0, failures = 0;
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    env->reset(seed);
+    meter.begin_episode();
+    std::vector<double> action(env->action_space().action_size(), 0.0);
+    while (!env->episode_over()) meter.observe(*env, env->step(action));
+    std::span<const double> v = env->variables();
+    double d = std::hypot(v[tip] - v[goal], v[tip + 1] - v[goal + 1]);
+    CAPTURE(seed);
+    CHECK(meter.success() == (d < 0.1));
+    if (meter.success()) {
+      ++successes;
+      CHECK(meter.episode_fitness() >= 0.0);
+    } else {
+      ++failures;
+      CHECK(meter.episode_fitness() == -1.0);
+    }
+  }
+  CHECK(successes > 0);  // both outcomes occur, so both branches are tested
+  CHECK(failures > 0);
 }
 
 }  // namespace

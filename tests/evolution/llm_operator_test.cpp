@@ -300,3 +300,13 @@ TEST_CASE("component statistics: a table per checkpoint, and the hardly-moves fl
   CHECK(text.find("hardly moves", flag + 1) == std::string::npos);  // speed moves
   CHECK(component_stats_text(stats.dump(), {8, 0.01}).find("hardly moves") == std::string::npos);
 }
+
+TEST_CASE("component statistics: a success output is given as the share of steps it held") {
+  json rare = {{"run", {{"min", 0.0}, {"mean", 0.125}, {"max", 1.0}}}, {"checkpoints", json::array()}};
+  json total = {{"run", {{"min", -1.0}, {"mean", 0.0}, {"max", 1.0}}}, {"checkpoints", json::array()}};
+  json stats = {{"steps", 800}, {"episodes", 4}, {"outputs", {{"total", total}, {"success", rare}}}};
+  std::string text = component_stats_text(stats.dump(), {8, 0.05});
+  CHECK(text.find("- success:") != std::string::npos);
+  CHECK(text.find("-> success: true on 12.5% of the steps over the run") != std::string::npos);
+  CHECK(text.find("hardly moves") == std::string::npos);
+}

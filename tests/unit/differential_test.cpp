@@ -34,7 +34,7 @@ int program_count() {
 const char* const kWrittenOut[] = {"normalize(", "cross(", "angle_between(", "quat_conj(", "quat_mul(",
                                    "quat_rotate(", "quat_to_matrix(", "transform(", "reshape(", "axis=",
                                    "any(", "all(", "count(", "where(", "argmin(", "argmax(", "with_element(",
-                                   "], [", ", 0]", "not (", " and ", "[:, "};
+                                   "], [", ", 0]", "not (", " and ", "[:, ", "success = "};
 
 TEST_CASE("the generator produces programs that check, geometry, matrices and masks among them") {
   std::map<std::string, int> drawn;
