@@ -114,15 +114,18 @@ class ExprPrinter {
     out += ')';
   }
 
-  void node(const Range& r) {
-    if (r.lo) print(*r.lo, kConditional);
+  // `lo:hi:step`, each part optional.
+  void range(const ExprPtr& lo, const ExprPtr& hi, const ExprPtr& step) {
+    if (lo) print(*lo, kConditional);
     out += ':';
-    if (r.hi) print(*r.hi, kConditional);
-    if (r.step) {
+    if (hi) print(*hi, kConditional);
+    if (step) {
       out += ':';
-      print(*r.step, kConditional);
+      print(*step, kConditional);
     }
   }
+
+  void node(const Range& r) { range(r.lo, r.hi, r.step); }
 
   void node(const MatrixSubscript& m) {
     print(*m.base, kPostfix);
@@ -143,13 +146,7 @@ class ExprPrinter {
   void node(const Slice& s) {
     print(*s.base, kPostfix);
     out += '[';
-    if (s.lo) print(*s.lo, kConditional);
-    out += ':';
-    if (s.hi) print(*s.hi, kConditional);
-    if (s.step) {
-      out += ':';
-      print(*s.step, kConditional);
-    }
+    range(s.lo, s.hi, s.step);
     out += ']';
   }
 
