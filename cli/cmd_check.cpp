@@ -53,10 +53,9 @@ std::string summary(const FrontendResult& r, const std::string& file) {
   if (e > 0) return file + ": " + counts;
   std::string what;
   if (r.checked) {
-    const auto& cs = r.checked->components;
-    bool success = !cs.empty() && cs.back().is_success;
-    what = "reward " + r.checked->name + " for " + r.checked->env + ", " +
-           std::to_string(cs.size() - (success ? 1 : 0)) + " components" + (success ? " and a success output" : "");
+    bool success = checked::has_success_output(*r.checked);
+    what = "reward " + r.checked->name + " for " + r.checked->env + ", " + std::to_string(checked::term_count(*r.checked)) +
+           " components" + (success ? " and a success output" : "");
   }
   return file + ": ok (" + what + (w > 0 ? "; " + std::to_string(w) + (w == 1 ? " warning" : " warnings") : "") + ")";
 }

@@ -179,18 +179,9 @@ ExprPtr Checker::arg_extreme(ExprPtr v, bool smallest, SourceSpan span) {
 
 ExprPtr Checker::with_element(std::vector<ExprPtr> args, const syntax::Call& c, SourceSpan span) {
   const Type t = args[0]->type;
-  std::optional<int64_t> i = const_int(*args[1]);
-  if (!i) {
-    diags_.error("RV2008", c.args[1]->span, "the index of `with_element` must be a constant integer");
-    return nullptr;
-  }
-  mark_compile_time_reads(*args[1]);
-  int64_t k = *i < 0 ? *i + t.length : *i;
-  if (k < 0 || k >= t.length) {
-    diags_.error("RV2007", c.args[1]->span, fmt::format("index {} is out of bounds for a {}", *i, to_string(t)))
-        .note(fmt::format("valid indices are 0 to {}, or -{} to -1", t.length - 1, t.length));
-    return nullptr;
-  }
+  std::optional<int64_t> i = constant_value(*args[1], c.args[1]->span, "the index of `with_element`");
+  std::optional<uint32_t> k = i ? in_bounds(*i, t, t.length, "index", c.args[1]->span) : std::nullopt;
+  if (!k) return nullptr;
   if (!(args[2]->type.is_scalar() && args[2]->type.is_numeric())) {
     diags_.error("RV2003", c.args[2]->span, "the new element of `with_element` is a number; this is a " +
                                                 to_string(args[2]->type));
@@ -200,7 +191,7 @@ ExprPtr Checker::with_element(std::vector<ExprPtr> args, const syntax::Call& c, 
   NodeBuilder g(span);
   std::vector<ExprPtr> elements;
   for (uint32_t j = 0; j < t.length; ++j) {
-    elements.push_back(j == k ? to_float(std::move(args[2])) : g.at(*v, j));
+    elements.push_back(j == *k ? to_float(std::move(args[2])) : g.at(*v, j));
   }
   return g.vec(std::move(elements));
 }
@@ -209,12 +200,8 @@ ExprPtr Checker::reshaped(std::vector<ExprPtr> args, const syntax::Call& c) {
   const Type t = args[0]->type;
   std::optional<int64_t> dims[2];
   for (int i = 0; i < 2; ++i) {
-    dims[i] = const_int(*args[i + 1]);
-    if (!dims[i]) {
-      diags_.error("RV2008", c.args[i + 1]->span, "the shape of `reshape` must be constant integers");
-      return nullptr;
-    }
-    mark_compile_time_reads(*args[i + 1]);
+    dims[i] = constant_value(*args[i + 1], c.args[i + 1]->span, "the shape of `reshape`");
+    if (!dims[i]) return nullptr;
   }
   if (*dims[0] < 1 || *dims[1] < 1 || *dims[0] * *dims[1] != t.length) {
     diags_.error("RV2006", c.callee_span,

@@ -462,13 +462,16 @@ void Checker::mark_compile_time_reads(const checked::Expr& e) {
 std::optional<int64_t> Checker::constant_index(const syntax::Expr& e, const char* what) {
   ExprPtr v = expr(e);
   if (!v) return std::nullopt;
-  std::optional<int64_t> c = const_int(*v);
-  if (c) mark_compile_time_reads(*v);  // a constant reads at most 64 locals deep
+  return constant_value(*v, e.span, what);
+}
+
+std::optional<int64_t> Checker::constant_value(const checked::Expr& v, SourceSpan span, const char* what) {
+  std::optional<int64_t> c = const_int(v);
+  if (c) mark_compile_time_reads(v);  // a constant reads at most 64 locals deep
   if (!c) {
-    Diagnostic& d = diags_.error("RV2008", e.span,
-                                 std::string(what) + " must be a constant integer");
-    if (v->type != Type::int_()) {
-      d.note("this is a " + to_string(v->type));
+    Diagnostic& d = diags_.error("RV2008", span, std::string(what) + " must be a constant integer");
+    if (v.type != Type::int_()) {
+      d.note("this is a " + to_string(v.type));
     } else {
       d.note("its value is not known when the program is compiled");
     }
@@ -499,7 +502,7 @@ ExprPtr Checker::slice(const syntax::Slice& s, SourceSpan span) {
                  "only vectors can be sliced; this is a " + to_string(base->type));
     return nullptr;
   }
-  return slice_value(std::move(base), s, span);
+  return slice_value(std::move(base), s.lo.get(), s.hi.get(), s.step.get(), span);
 }
 
 ExprPtr Checker::vector_literal(const syntax::VectorLit& v, SourceSpan span) {

@@ -35,11 +35,11 @@ const char* kShapeNote =
 // float[M] repeated for each of the N rows of a float[N, M].
 ExprPtr Checker::broadcast_to(ExprPtr e, Type target) {
   target = target.as_mask(false);
-  if (!target.is_vector() || e->type.length == target.length) {
-    if (e->type.length == target.length && e->type.is_vector()) e->type = target;
-    return coerce(std::move(e), target);
-  }
   if (e->type.is_scalar()) return coerce(std::move(e), target);
+  if (e->type.length == target.length) {  // the same elements (a mask read as numbers, a retyped shape)
+    e->type = target;
+    return e;
+  }
   ExprPtr row = shared_operand(std::move(e));
   NodeBuilder g(row->span);
   std::vector<ExprPtr> elements;
@@ -67,8 +67,7 @@ ExprPtr Checker::each_element(Type shape, std::vector<ExprPtr> operands, SourceS
     for (const ExprPtr& o : operands) at.push_back(element_of(*o, shape, k, span));
     elements.push_back(f(std::move(at)));
   }
-  ExprPtr out = make_node(Op::MakeVector, shape, span, std::move(elements));
-  return out;
+  return make_node(Op::MakeVector, shape, span, std::move(elements));
 }
 
 // A truth value as a mask element (1.0 or 0.0), and back.
@@ -180,9 +179,13 @@ std::optional<std::vector<uint32_t>> Checker::range_indices(const syntax::Expr* 
 std::optional<uint32_t> Checker::index_in(const syntax::Expr& index, Type base, int64_t n, const char* what) {
   std::optional<int64_t> i = constant_index(index, "an index");
   if (!i) return std::nullopt;
-  int64_t k = *i < 0 ? *i + n : *i;
+  return in_bounds(*i, base, n, what, index.span);
+}
+
+std::optional<uint32_t> Checker::in_bounds(int64_t i, Type base, int64_t n, const char* what, SourceSpan span) {
+  int64_t k = i < 0 ? i + n : i;
   if (k < 0 || k >= n) {
-    diags_.error("RV2007", index.span, fmt::format("{} {} is out of bounds for a {}", what, *i, to_string(base)))
+    diags_.error("RV2007", span, fmt::format("{} {} is out of bounds for a {}", what, i, to_string(base)))
         .note(fmt::format("valid indices are 0 to {}, or -{} to -1", n - 1, n));
     return std::nullopt;
   }
@@ -230,9 +233,10 @@ ExprPtr Checker::index_value(ExprPtr base, const syntax::Expr& index, SourceSpan
 }
 
 // `v[lo:hi:step]`: elements, or rows of a matrix.
-ExprPtr Checker::slice_value(ExprPtr base, const syntax::Slice& s, SourceSpan span) {
+ExprPtr Checker::slice_value(ExprPtr base, const syntax::Expr* lo, const syntax::Expr* hi, const syntax::Expr* step,
+                             SourceSpan span) {
   const Type t = base->type;
-  auto picks = range_indices(s.lo.get(), s.hi.get(), s.step.get(), t, t.is_matrix() ? t.rows : t.length, span);
+  auto picks = range_indices(lo, hi, step, t, t.is_matrix() ? t.rows : t.length, span);
   if (!picks) return nullptr;
   auto count = static_cast<uint32_t>(picks->size());
   if (!t.is_matrix()) return gather(std::move(base), *picks, Type::vector(count).as_mask(t.mask), span);
@@ -294,9 +298,7 @@ ExprPtr Checker::vector_with_two_subscripts(ExprPtr base, const syntax::MatrixSu
     return nullptr;
   }
   if (const auto* c = m.col->as<syntax::Range>()) {
-    auto copy = [](const syntax::ExprPtr& e) { return e ? syntax::clone(*e) : nullptr; };
-    syntax::Slice s{nullptr, copy(c->lo), copy(c->hi), copy(c->step)};
-    return slice_value(std::move(base), s, span);
+    return slice_value(std::move(base), c->lo.get(), c->hi.get(), c->step.get(), span);
   }
   return index_value(std::move(base), *m.col, span);
 }

@@ -117,6 +117,8 @@ class Checker {
   ExprPtr slice(const syntax::Slice& s, SourceSpan span);
   ExprPtr vector_literal(const syntax::VectorLit& v, SourceSpan span);
   std::optional<int64_t> constant_index(const syntax::Expr& e, const char* what);
+  // RV2008 unless `v` is an int known at compile time.
+  std::optional<int64_t> constant_value(const checked::Expr& v, SourceSpan span, const char* what);
   std::optional<int64_t> const_int(const checked::Expr& e, int depth = 0) const;
   void mark_compile_time_reads(const checked::Expr& e);
   ExprPtr shared_operand(ExprPtr e);
@@ -132,10 +134,13 @@ class Checker {
                                                      const syntax::Expr* step, Type base, int64_t n,
                                                      SourceSpan span);
   std::optional<uint32_t> index_in(const syntax::Expr& index, Type base, int64_t n, const char* what);
+  // `i` counted from the end when negative; RV2007 outside 0..n-1.
+  std::optional<uint32_t> in_bounds(int64_t i, Type base, int64_t n, const char* what, SourceSpan span);
   ExprPtr gather(ExprPtr base, const std::vector<uint32_t>& picks, Type type, SourceSpan span);
   ExprPtr element_value(ExprPtr base, uint32_t k, SourceSpan span);
   ExprPtr index_value(ExprPtr base, const syntax::Expr& index, SourceSpan span);
-  ExprPtr slice_value(ExprPtr base, const syntax::Slice& s, SourceSpan span);
+  ExprPtr slice_value(ExprPtr base, const syntax::Expr* lo, const syntax::Expr* hi, const syntax::Expr* step,
+                      SourceSpan span);
   std::optional<std::vector<uint32_t>> axis_picks(const syntax::Expr& sub, Type base, int64_t n,
                                                   const char* what, bool& single);
   ExprPtr matrix_subscript(const syntax::MatrixSubscript& m, SourceSpan span);

@@ -140,4 +140,12 @@ std::string dump(const Program& p) {
   return out;
 }
 
+bool has_success_output(const Program& program) {
+  return !program.components.empty() && program.components.back().is_success;
+}
+
+std::size_t term_count(const Program& program) {
+  return program.components.size() - (has_success_output(program) ? 1 : 0);
+}
+
 }  // namespace rv::checked

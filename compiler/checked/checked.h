@@ -105,6 +105,11 @@ struct Program {
   SourceSpan total_span;
 };
 
+// Whether the program has a `success = c` output (its last component).
+bool has_success_output(const Program& program);
+// The number of reward terms: the components but the success output.
+std::size_t term_count(const Program& program);
+
 std::string dump(const Program& program);
 std::string dump(const Expr& expr);
 

@@ -1,6 +1,5 @@
 #include "compiler/lint/lint.h"
 
-#include <algorithm>
 #include <functional>
 #include <optional>
 #include <set>
@@ -171,8 +170,7 @@ class Linter {
   // A reward given by `total` alone: nothing for the statistics and the
   // feedback to break down.
   void no_components() {
-    bool terms = std::any_of(p_.components.begin(), p_.components.end(), [](const auto& c) { return !c.is_success; });
-    if (terms || !p_.total) return;
+    if (checked::term_count(p_) > 0 || !p_.total) return;
     diags_.warning("RV3006", p_.total->span, "the reward has no components: its statistics and feedback will be empty")
         .help("name its terms, `component NAME = ...`, and let the total sum them");
   }
@@ -221,14 +219,13 @@ class Linter {
   }
 
   void success_never_true() {
-    for (const checked::Component& c : p_.components) {
-      if (!c.is_success) continue;
-      std::optional<double> v = constant(*p_.locals[c.local].value);
-      if (v && *v == 0.0) {
-        diags_.warning("RV3007", c.span, "`success` can never be true")
-            .note("its value follows from constants alone and is false, so every episode counts as failed")
-            .help("compare a task variable, such as `success = door_hinge_angle > 1.35`");
-      }
+    if (!checked::has_success_output(p_)) return;
+    const checked::Component& c = p_.components.back();
+    std::optional<double> v = constant(*p_.locals[c.local].value);
+    if (v && *v == 0.0) {
+      diags_.warning("RV3007", c.span, "`success` can never be true")
+          .note("its value follows from constants alone and is false, so every episode counts as failed")
+          .help("compare a task variable, such as `success = door_hinge_angle > 1.35`");
     }
   }
 

@@ -171,9 +171,9 @@ void check_aspects(const TaskSpec& spec, const FrontendResult& r, Diagnostics& d
 
 void check_policy(const TaskSpec& spec, const FrontendResult& r, Diagnostics& diags, bool& ok) {
   std::size_t want = spec.actions.kind == "box" ? static_cast<std::size_t>(spec.actions.size) : 0;
-  if (want == 0 || r.checked->components.size() == want) return;
+  if (want == 0 || checked::term_count(*r.checked) == want) return;
   diags.error("RV5005", {}, fmt::format("policy.rv has {} components, and the task takes {} actions: one component "
-                                        "per action, in order", r.checked->components.size(), want))
+                                        "per action, in order", checked::term_count(*r.checked), want))
       .set_file(spec.shown + "/policy.rv");
   ok = false;
 }
@@ -201,8 +201,7 @@ std::optional<CheckedTaskPrograms> check_task_programs(const TaskSpec& spec, Dia
   auto none = [](const FrontendResult&, bool&) {};
   const FitnessSpec& f = spec.fitness;
   auto success_source = [&](const FrontendResult& r, bool& fits) {
-    const auto& cs = r.checked->components;
-    if (!f.only_on_success || !spec.episode.success_when.empty() || (!cs.empty() && cs.back().is_success)) return;
+    if (!f.only_on_success || !spec.episode.success_when.empty() || checked::has_success_output(*r.checked)) return;
     diags.error("RV5005", value_span(spec, "fitness.only_on_success"),
                 "fitness.only_on_success needs episode.success_when, or a `success = c` output in " + f.program)
         .set_file(spec.shown + "/task.toml");

@@ -318,7 +318,7 @@ CompiledReward compile_reward(const checked::Program& program, const CompileOpti
   jit::Engine& e = jit::Engine::get();
   std::vector<std::string> names{"total"};
   for (const checked::Component& c : program.components) names.push_back(c.name);
-  bool success = !program.components.empty() && program.components.back().is_success;
+  bool success = checked::has_success_output(program);
   std::string key = jit::cache_key(program, options);
   std::lock_guard<std::mutex> lock(e.mutex);
   if (auto it = e.cache.find(key); it != e.cache.end()) {
