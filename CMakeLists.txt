@@ -48,6 +48,7 @@ find_package(Torch REQUIRED)  # sets TORCH_LIBRARIES for rl/ and the tests
 add_subdirectory(rl)
 add_subdirectory(evolution)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

@@ -37,6 +37,7 @@ revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp"
 add_library(rv_envs STATIC schemas.cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp")
 target_link_libraries(rv_envs PUBLIC rv_compiler)
 revolvec_warnings(rv_envs)
+set_target_properties(rv_envs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(REVOLVEC_FUZZ)
   return()
@@ -97,6 +98,8 @@ target_include_directories(rv_environments PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_environments PUBLIC rv_envs rv_runtime fmt::fmt mujoco::mujoco nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 revolvec_warnings(rv_environments)
+# Also linked into the Python extension module.
+set_target_properties(rv_environments PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Rendering: MuJoCo offscreen through OSMesa (Mesa's llvmpipe), a task's own
 # renderer where it has one (the driving tasks with Cairo), videos through

@@ -26,3 +26,5 @@ target_compile_options(rv_runtime PRIVATE ${llvm_definitions})
 # The interpreter is the semantic reference: no contraction into FMA.
 target_compile_options(rv_runtime PRIVATE -ffp-contract=off)
 revolvec_warnings(rv_runtime)
+# Also linked into the Python extension module.
+set_target_properties(rv_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)

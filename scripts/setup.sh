@@ -35,8 +35,9 @@ packages=(
   # distributed execution: a Slurm cluster (the slurm executor's tests bring
   # up a private single-node one: munge, slurmctld and slurmd started directly)
   slurmctld slurmd slurm-client munge
-  # benchmark baselines (/usr/bin/python3 with Debian's numpy and torch)
-  python3-numpy python3-torch
+  # the Python package (pybind11, built against /usr/bin/python3) and the
+  # benchmark baselines and Python tests (Debian's numpy and torch)
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-torch
   # the feedback page's browser test: Debian's Chromium, driven headless by
   # playwright-core (never a browser download)
   chromium

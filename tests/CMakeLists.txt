@@ -164,3 +164,12 @@ set_tests_properties(feedback_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
 add_test(NAME feedback_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/feedback/feedback_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/feedback_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The Python package (python/, docs/python.md) under Debian's python3 with
+# numpy and torch: the API and its error paths, then the package imported
+# from the build tree and from an installed prefix.
+add_test(NAME python_package COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/python/test_package.py")
+set_tests_properties(python_package PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python;REVOLVEC_BIN=$<TARGET_FILE:revolvec>;REVOLVEC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+add_test(NAME python_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.sh" "${Python3_EXECUTABLE}"
+         "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/python_install_tmp")

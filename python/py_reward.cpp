@@ -1,0 +1,135 @@
+// The Reward class (py_reward.h).
+#include "python/py_reward.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+
+#include "python/py_errors.h"
+
+namespace rv::py {
+
+namespace pyb = pybind11;
+
+Reward::Reward(std::shared_ptr<ProgramData> program, CompiledReward compiled, NonFiniteOptions nonfinite)
+    : program_(std::move(program)),
+      layout_(*program_->schema, *program_->result.checked),
+      nonfinite_(nonfinite) {
+  names_ = compiled.output_names();
+  for (std::size_t k = 1; k < names_.size(); ++k) keys_.emplace_back(names_[k]);
+  counts_.resize(names_.size());
+  out_.resize(names_.size());
+  compiled_ = std::make_shared<const CompiledReward>(std::move(compiled));
+}
+
+const std::vector<std::string>& Reward::output_names() const { return names_; }
+
+std::shared_ptr<const CompiledReward> Reward::get() const {
+  if (!compiled_) raise_closed_error("the reward was closed; compile the program again");
+  return compiled_;
+}
+
+pyb::dict Reward::components(const double* values, int64_t stride) const {
+  pyb::dict out;
+  for (std::size_t k = 0; k < keys_.size(); ++k) out[keys_[k]] = pyb::float_(values[(k + 1) * stride]);
+  return out;
+}
+
+pyb::tuple Reward::call(pyb::handle variables) {
+  std::shared_ptr<const CompiledReward> code = get();
+  layout_.fill_step(variables, slots_);
+  code->evaluate(slots_.data(), out_.data());
+  try {
+    apply_nonfinite_policy(out_, nonfinite_, counts_, names_);
+  } catch (const NonFiniteReward& e) {
+    raise_nonfinite_error(e.what());
+  }
+  return pyb::make_tuple(out_[0], components(out_.data(), 1));
+}
+
+// The policy on each environment that has a non-finite output; the first
+// error (policy "error") is reported in `error` instead of thrown.
+void Reward::apply_policy(double* out, int64_t n, std::string& error) {
+  std::size_t outputs = names_.size();
+  std::vector<double> column(outputs);
+  for (int64_t i = 0; i < n; ++i) {
+    bool finite = true;
+    for (std::size_t k = 0; k < outputs; ++k) finite = finite && std::isfinite(out[k * n + i]);
+    if (finite) continue;
+    for (std::size_t k = 0; k < outputs; ++k) column[k] = out[k * n + i];
+    try {
+      apply_nonfinite_policy(column, nonfinite_, counts_, names_);
+    } catch (const NonFiniteReward& e) {
+      error = "environment " + std::to_string(i) + ": " + e.what();
+      return;
+    }
+    for (std::size_t k = 0; k < outputs; ++k) out[k * n + i] = column[k];
+  }
+}
+
+pyb::tuple Reward::batch(pyb::handle variables) {
+  std::shared_ptr<const CompiledReward> code = get();
+  InputLayout::Batch in = layout_.fill_batch(variables);
+  auto outputs = static_cast<pyb::ssize_t>(names_.size());
+  pyb::array_t<double> out({outputs, static_cast<pyb::ssize_t>(in.n)});
+  double* data = out.mutable_data();
+  std::string error;
+  {
+    pyb::gil_scoped_release release;
+    released_gil_ = PyGILState_Check() == 0;
+    if (in.n > 0) code->evaluate_batch(in.in, data, in.n, in.n);
+    apply_policy(data, in.n, error);
+  }
+  if (!error.empty()) raise_nonfinite_error(error);
+  pyb::dict parts;
+  for (pyb::ssize_t k = 1; k < outputs; ++k) parts[keys_[static_cast<std::size_t>(k - 1)]] = out[pyb::int_(k)];
+  return pyb::make_tuple(out[pyb::int_(0)], parts);
+}
+
+pyb::dict Reward::nonfinite_counts() const {
+  pyb::dict out;
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    pyb::dict c;
+    c["nan"] = counts_[k].nan;
+    c["pos_inf"] = counts_[k].pos_inf;
+    c["neg_inf"] = counts_[k].neg_inf;
+    out[pyb::str(names_[k])] = c;
+  }
+  return out;
+}
+
+std::shared_ptr<Reward> compile_program(std::shared_ptr<ProgramData> program, const std::string& opt,
+                                        const std::string& nonfinite, double bound) {
+  CompileOptions options;
+  if (opt == "O0") options.opt = OptLevel::O0;
+  else if (opt != "O2") throw pyb::value_error("opt must be 'O0' or 'O2', not '" + opt + "'");
+  std::optional<NonFinitePolicy> policy = parse_nonfinite_policy(nonfinite);
+  if (!policy) throw pyb::value_error("nonfinite must be 'error', 'bound' or 'zero', not '" + nonfinite + "'");
+  if (!(bound > 0) || !std::isfinite(bound)) throw pyb::value_error("bound must be a positive finite number");
+  CompiledReward compiled = compile_reward(*program->result.checked, options);
+  return std::make_shared<Reward>(std::move(program), std::move(compiled), NonFiniteOptions{*policy, bound});
+}
+
+void bind_reward(pyb::module_& m) {
+  pyb::class_<Reward, std::shared_ptr<Reward>>(m, "Reward", "A JIT-compiled reward program.")
+      .def("__call__", &Reward::call, pyb::arg("variables"),
+           "(total, {component: value}) for one environment's variables: a dict or a flat array of slots.")
+      .def("batch", &Reward::batch, pyb::arg("variables"),
+           "(totals, {component: values}) as numpy arrays for N environments: a dict of (N, ...) arrays "
+           "or one (N, slots) array (float64 in Fortran order is read without a copy).")
+      .def("close", &Reward::close, "Frees the compiled code; later calls raise ClosedError.")
+      .def_property_readonly("closed", &Reward::closed)
+      .def_property_readonly("program", &Reward::program)
+      .def_property_readonly("output_names", &Reward::output_names)
+      .def_property_readonly("nonfinite_counts", &Reward::nonfinite_counts)
+      .def_property_readonly("_last_batch_released_gil", &Reward::last_batch_released_gil)
+      .def("__enter__", [](std::shared_ptr<Reward> r) { return r; })
+      .def("__exit__", [](Reward& r, pyb::args) { r.close(); })
+      .def("__repr__", [](const Reward& r) {
+        std::string name = r.program()->result.checked->name;
+        return "<revolvec.Reward " + name + (r.closed() ? " (closed)>" : ">");
+      });
+}
+
+}  // namespace rv::py
