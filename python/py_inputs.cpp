@@ -140,15 +140,27 @@ InputLayout::Batch InputLayout::fill_batch(pyb::handle variables) const {
   return batch_from_array(a);
 }
 
+// An (N, slots) array: read in place when it is float64 in Fortran order
+// (slot after slot, the JIT's layout); otherwise only the slots the program
+// reads are copied into that layout, the rest left 0.
 InputLayout::Batch InputLayout::batch_from_array(pyb::array a) const {
   int64_t n = a.shape(0);
   bool fortran = (a.flags() & pyb::array::f_style) != 0;
-  if (fortran && a.dtype().is(pyb::dtype::of<double>())) {
-    return {a, static_cast<const double*>(a.data()), n};  // already slot after slot
+  if (fortran && a.dtype().kind() == 'f' && a.itemsize() == sizeof(double)) {
+    return {a, static_cast<const double*>(a.data()), n};
   }
-  pyb::module_ np = pyb::module_::import("numpy");
-  pyb::array soa = np.attr("ascontiguousarray")(a.attr("T"), pyb::arg("dtype") = "float64");
-  return {soa, static_cast<const double*>(soa.data()), n};
+  Doubles rows(a);  // C order, float64 (a copy only when a is neither)
+  const double* src = rows.data();
+  Doubles soa({static_cast<pyb::ssize_t>(slot_count_), static_cast<pyb::ssize_t>(n)});
+  double* out = soa.mutable_data();
+  std::fill(out, out + static_cast<int64_t>(slot_count_) * n, 0.0);
+  for (const auto& [name, range] : read_) {
+    for (uint32_t s = range.first; s < range.second; ++s) {
+      double* dst = out + static_cast<int64_t>(s) * n;
+      for (int64_t i = 0; i < n; ++i) dst[i] = src[i * slot_count_ + s];
+    }
+  }
+  return {soa, soa.data(), n};
 }
 
 // Each array is either one value per environment (its first axis is the

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "python/py_errors.h"
 
@@ -48,10 +49,29 @@ pyb::tuple Reward::call(pyb::handle variables) {
   return pyb::make_tuple(out_[0], components(out_.data(), 1));
 }
 
+namespace {
+
+// Whether any of the n values is NaN or infinite: all exponent bits set. A
+// loop the compiler vectorises, so the common all-finite batch costs a
+// fraction of a nanosecond per value.
+bool any_nonfinite(const double* values, int64_t n) {
+  constexpr uint64_t exponent = 0x7ff0000000000000ULL;
+  uint64_t bad = 0;
+  for (int64_t i = 0; i < n; ++i) {
+    uint64_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    bad |= static_cast<uint64_t>((bits & exponent) == exponent);
+  }
+  return bad != 0;
+}
+
+}  // namespace
+
 // The policy on each environment that has a non-finite output; the first
 // error (policy "error") is reported in `error` instead of thrown.
 void Reward::apply_policy(double* out, int64_t n, std::string& error) {
   std::size_t outputs = names_.size();
+  if (!any_nonfinite(out, static_cast<int64_t>(outputs) * n)) return;
   std::vector<double> column(outputs);
   for (int64_t i = 0; i < n; ++i) {
     bool finite = true;
@@ -68,11 +88,27 @@ void Reward::apply_policy(double* out, int64_t n, std::string& error) {
   }
 }
 
-pyb::tuple Reward::batch(pyb::handle variables) {
+// The caller's `out` when it is a writable float64 C-order (outputs, N)
+// array, a new one when none is given.
+pyb::array_t<double> Reward::output_array(pyb::handle given, int64_t n) const {
+  auto outputs = static_cast<pyb::ssize_t>(names_.size());
+  if (given.is_none()) return pyb::array_t<double>({outputs, static_cast<pyb::ssize_t>(n)});
+  bool fits = pyb::isinstance<pyb::array_t<double>>(given);
+  pyb::array a = pyb::reinterpret_borrow<pyb::array>(given);
+  fits = fits && a.ndim() == 2 && a.shape(0) == outputs && a.shape(1) == n && a.writeable() &&
+         (a.flags() & pyb::array::c_style) != 0;
+  if (!fits) {
+    raise_input_error("out must be a writable float64 C-order array of shape (" + std::to_string(outputs) + ", " +
+                      std::to_string(n) + "): the total, then each component");
+  }
+  return pyb::reinterpret_borrow<pyb::array_t<double>>(given);
+}
+
+pyb::tuple Reward::batch(pyb::handle variables, pyb::handle given_out) {
   std::shared_ptr<const CompiledReward> code = get();
   InputLayout::Batch in = layout_.fill_batch(variables);
   auto outputs = static_cast<pyb::ssize_t>(names_.size());
-  pyb::array_t<double> out({outputs, static_cast<pyb::ssize_t>(in.n)});
+  pyb::array_t<double> out = output_array(given_out, in.n);
   double* data = out.mutable_data();
   std::string error;
   {
@@ -82,9 +118,11 @@ pyb::tuple Reward::batch(pyb::handle variables) {
     apply_policy(data, in.n, error);
   }
   if (!error.empty()) raise_nonfinite_error(error);
+  // Each output a view of its row of `out`, which they keep alive.
+  auto row = [&](pyb::ssize_t k) { return pyb::array_t<double>({in.n}, {sizeof(double)}, data + k * in.n, out); };
   pyb::dict parts;
-  for (pyb::ssize_t k = 1; k < outputs; ++k) parts[keys_[static_cast<std::size_t>(k - 1)]] = out[pyb::int_(k)];
-  return pyb::make_tuple(out[pyb::int_(0)], parts);
+  for (pyb::ssize_t k = 1; k < outputs; ++k) parts[keys_[static_cast<std::size_t>(k - 1)]] = row(k);
+  return pyb::make_tuple(row(0), parts);
 }
 
 pyb::dict Reward::nonfinite_counts() const {
@@ -115,9 +153,10 @@ void bind_reward(pyb::module_& m) {
   pyb::class_<Reward, std::shared_ptr<Reward>>(m, "Reward", "A JIT-compiled reward program.")
       .def("__call__", &Reward::call, pyb::arg("variables"),
            "(total, {component: value}) for one environment's variables: a dict or a flat array of slots.")
-      .def("batch", &Reward::batch, pyb::arg("variables"),
+      .def("batch", &Reward::batch, pyb::arg("variables"), pyb::kw_only(), pyb::arg("out") = pyb::none(),
            "(totals, {component: values}) as numpy arrays for N environments: a dict of (N, ...) arrays "
-           "or one (N, slots) array (float64 in Fortran order is read without a copy).")
+           "or one (N, slots) array (float64 in Fortran order is read without a copy). The results are "
+           "rows of one (outputs, N) array, `out` when given (reused across calls, no allocation).")
       .def("close", &Reward::close, "Frees the compiled code; later calls raise ClosedError.")
       .def_property_readonly("closed", &Reward::closed)
       .def_property_readonly("program", &Reward::program)

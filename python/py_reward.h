@@ -9,6 +9,7 @@
 // A batch runs without the GIL, so threads can evaluate batches side by side.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <memory>
@@ -28,8 +29,9 @@ class Reward {
 
   // (total, {component: value}) for one environment.
   pybind11::tuple call(pybind11::handle variables);
-  // (totals[N], {component: values[N]}) for N environments.
-  pybind11::tuple batch(pybind11::handle variables);
+  // (totals[N], {component: values[N]}) for N environments: the rows of
+  // one (outputs, N) array, `out` when given.
+  pybind11::tuple batch(pybind11::handle variables, pybind11::handle out);
   void close() { compiled_.reset(); }
   bool closed() const { return compiled_ == nullptr; }
 
@@ -42,6 +44,7 @@ class Reward {
  private:
   std::shared_ptr<const CompiledReward> get() const;  // raises ClosedError
   pybind11::dict components(const double* values, int64_t stride) const;
+  pybind11::array_t<double> output_array(pybind11::handle given, int64_t n) const;
   void apply_policy(double* out, int64_t n, std::string& error);
 
   std::shared_ptr<ProgramData> program_;

@@ -10,6 +10,7 @@ import math
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 import threading
 import unittest
@@ -421,6 +422,34 @@ class WrapperTest(unittest.TestCase):
         env.reset()
         with self.assertRaises(revolvec.InputError):
             env.step(np.array([0.1]))
+
+
+class DocsTest(unittest.TestCase):
+    def test_the_first_example_of_docs_python_md_runs(self):
+        text = (SOURCE / "docs/python.md").read_text()
+        example = text.split("```python\n", 1)[1].split("```", 1)[0]
+        self.assertLessEqual(len(example.strip().splitlines()), 20)
+
+        class Pendulum(ToyEnv):  # InvertedPendulum's observation: cart, angle, and their velocities
+            def step(self, action):
+                return np.array([0.0, 0.1, 0.0, 0.0]), 1.0, False, False, {}
+
+        stand_in = type(sys)("gymnasium")
+        stand_in.make = lambda name: Pendulum()
+        printed = []
+        saved = sys.modules.get("gymnasium")
+        sys.modules["gymnasium"] = stand_in
+        try:
+            exec(compile(example, "docs/python.md", "exec"), {"print": lambda *a: printed.append(a)})
+        finally:
+            if saved is None:
+                del sys.modules["gymnasium"]
+            else:
+                sys.modules["gymnasium"] = saved
+        (reward, parts), = printed
+        self.assertEqual(set(parts), {"upright", "effort"})
+        self.assertAlmostEqual(parts["upright"], 1.0 - 0.1 / 0.2, places=15)
+        self.assertEqual(reward, parts["upright"] + parts["effort"])
 
 
 if __name__ == "__main__":
