@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 #include "python/py_errors.h"
 
@@ -41,6 +42,7 @@ pyb::tuple Reward::call(pyb::handle variables) {
   std::shared_ptr<const CompiledReward> code = get();
   layout_.fill_step(variables, slots_);
   code->evaluate(slots_.data(), out_.data());
+  std::lock_guard<std::mutex> lock(counts_mutex_);
   try {
     apply_nonfinite_policy(out_, nonfinite_, counts_, names_);
   } catch (const NonFiniteReward& e) {
@@ -72,6 +74,7 @@ bool any_nonfinite(const double* values, int64_t n) {
 void Reward::apply_policy(double* out, int64_t n, std::string& error) {
   std::size_t outputs = names_.size();
   if (!any_nonfinite(out, static_cast<int64_t>(outputs) * n)) return;
+  std::lock_guard<std::mutex> lock(counts_mutex_);  // batches of other threads count too
   std::vector<double> column(outputs);
   for (int64_t i = 0; i < n; ++i) {
     bool finite = true;
@@ -126,6 +129,7 @@ pyb::tuple Reward::batch(pyb::handle variables, pyb::handle given_out) {
 }
 
 pyb::dict Reward::nonfinite_counts() const {
+  std::lock_guard<std::mutex> lock(counts_mutex_);
   pyb::dict out;
   for (std::size_t k = 0; k < names_.size(); ++k) {
     pyb::dict c;

@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ class Reward {
   std::vector<pybind11::str> keys_;  // the component names as Python strings
   InputLayout layout_;
   NonFiniteOptions nonfinite_;
-  std::vector<NonFiniteCounts> counts_;
+  std::vector<NonFiniteCounts> counts_;  // guarded by counts_mutex_ (batches run without the GIL)
+  mutable std::mutex counts_mutex_;
   std::vector<double> slots_, out_;  // a call's scratch (the GIL is held)
   bool released_gil_ = false;
 };
