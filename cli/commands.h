@@ -78,6 +78,24 @@ int run_task_check(const std::string& dir, bool color);
 void print_task_keys();
 int run_builtins(const std::string& format);
 
+struct ExportArgs {
+  std::string file;
+  std::string to;                  // numpy | torch | python
+  std::optional<std::string> out;  // -o FILE; stdout when absent or "-"
+  std::optional<std::string> env, task, schema;
+  ColorMode color = ColorMode::Auto;
+};
+int run_export(const ExportArgs& args);
+
+struct ImportArgs {
+  std::vector<std::string> files;     // the Python rewards (.py)
+  std::optional<std::string> task;    // --task NAME|DIR
+  std::optional<std::string> schema;  // --schema FILE
+  std::optional<std::string> output;  // -o FILE (a folder for several files); stdout when absent
+  ColorMode color = ColorMode::Auto;
+};
+int run_import(const ImportArgs& args);  // cli/cmd_import.cpp
+
 struct RolloutArgs {
   std::string env;                // a task's name or folder (positional or --task)
   std::string output;

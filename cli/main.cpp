@@ -173,6 +173,30 @@ std::vector<Subcommand> add_reference(CLI::App& app) {
           add_tasks(app, "envs", true), add_task(app)};
 }
 
+Subcommand add_export(CLI::App& app) {
+  auto args = std::make_shared<rv::cli::ExportArgs>();
+  CLI::App* cmd = app.add_subcommand("export", "Write a reward program out as a self-contained Python function");
+  cmd->add_option("file", args->file, "Reward program (.rv)")->required();
+  cmd->add_option("--to", args->to, "numpy, torch or python")->required();
+  cmd->add_option("-o,--output", args->out, "Write the Python file here (default: stdout)");
+  cmd->add_option("--env", args->env, "Check against this environment instead of the one the program names");
+  cmd->add_option("--task", args->task, "Check against this task: a built-in's name or a task folder");
+  cmd->add_option("--schema", args->schema, "Check against a schema file (TOML) of your own");
+  add_color_option(cmd, args->color);
+  return {cmd, [args] { return rv::cli::run_export(*args); }};
+}
+
+Subcommand add_import(CLI::App& app) {
+  auto args = std::make_shared<rv::cli::ImportArgs>();
+  CLI::App* cmd = app.add_subcommand("import", "Translate a Python reward function (numpy, torch) into a reward program");
+  cmd->add_option("files", args->files, "Python files with the reward function (.py)")->required();
+  cmd->add_option("--task", args->task, "Map the parameters to this task's variables: a built-in's name or a task folder");
+  cmd->add_option("--schema", args->schema, "Map the parameters to a schema file (TOML) of your own");
+  cmd->add_option("-o,--output", args->output, "Write the program here, or into this folder for several files (default: stdout)");
+  add_color_option(cmd, args->color);
+  return {cmd, [args] { return rv::cli::run_import(*args); }};
+}
+
 Subcommand add_builtins(CLI::App& app) {
   auto format = std::make_shared<std::string>("text");
   CLI::App* cmd = app.add_subcommand("builtins", "List the built-in functions");
@@ -281,7 +305,7 @@ std::vector<Subcommand> add_subcommands(CLI::App& app) {
   for (std::vector<Subcommand> group : {add_reference(app), add_trajectories(app)}) {
     all.insert(all.end(), group.begin(), group.end());
   }
-  for (Subcommand s : {add_builtins(app), add_evolve(app), add_runs(app), add_llm(app), add_feedback(app)}) {
+  for (Subcommand s : {add_builtins(app), add_export(app), add_import(app), add_evolve(app), add_runs(app), add_llm(app), add_feedback(app)}) {
     all.push_back(s);
   }
   return all;

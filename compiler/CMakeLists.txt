@@ -27,6 +27,11 @@ add_library(rv_compiler STATIC
   lint/lint.cpp
   diff/program_diff.cpp
   generate/random_program.cpp
+  export/python_flavour.cpp
+  export/python_names.cpp
+  export/python_helpers.cpp
+  export/python_expr.cpp
+  export/python_export.cpp
   frontend.cpp)
 target_include_directories(rv_compiler PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rv_compiler

@@ -165,6 +165,26 @@ add_test(NAME feedback_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/feedback/fe
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/feedback_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
+# `revolvec export` (tests/export/, tests/python/test_export.py): the
+# exported numpy, torch and plain-Python functions against the JIT on the
+# shipped programs, 1,000 random programs and per-function probes, plus the
+# command's exit codes. Needs /usr/bin/python3 with numpy and torch.
+add_executable(rv_export_corpus export/export_corpus.cpp)
+target_link_libraries(rv_export_corpus PRIVATE rv_compiler rv_envs rv_runtime nlohmann_json::nlohmann_json)
+revolvec_warnings(rv_export_corpus)
+add_test(NAME python_export COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/python/test_export.py"
+         --corpus-tool $<TARGET_FILE:rv_export_corpus> --revolvec $<TARGET_FILE:revolvec>
+         --source-dir "${PROJECT_SOURCE_DIR}" --work-dir "${CMAKE_CURRENT_BINARY_DIR}/export_tmp")
+set_tests_properties(python_export PROPERTIES TIMEOUT 300)
+
+# `revolvec import` (tests/python/test_import.py): the paper's boxes 13-18 and
+# the style set of tests/data/python_rewards imported through the CLI, each
+# translation compared with its Python original on random inputs, the
+# untranslatable ones failing at their line, and the RV6xxx goldens.
+add_test(NAME python_import COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/python/test_import.py"
+         --revolvec $<TARGET_FILE:revolvec>)
+set_tests_properties(python_import PROPERTIES TIMEOUT 120 ENVIRONMENT "REVOLVEC_PYTHON=/usr/bin/python3")
+
 # The Python package (python/, docs/python.md) under Debian's python3 with
 # numpy and torch: the API and its error paths, then the package imported
 # from the build tree and from an installed prefix.

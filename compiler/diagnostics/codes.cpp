@@ -308,6 +308,64 @@ model in MuJoCo's `simulate` to see the same error in context.)"},
 the model quantity it is filled from (say `float[3]` from a joint with 7 qpos
 values, or a list of sources whose sizes add up differently). Change the type
 or the source; the message gives both sizes.)"},
+    // ------------------------------------------------------------ revolvec import (Python)
+    {"RV6001", E, "Python syntax error",
+     R"(`revolvec import` could not parse the file as Python 3 (the message is
+Python's own). Text extracted from a PDF often breaks a comment or an
+expression across lines; join the broken line back onto its statement.)"},
+    {"RV6002", E, "no reward function",
+     R"(The file defines no function. The importer translates the function named
+`compute_reward`, or else the last function of the file (the others are
+helpers it may inline).)"},
+    {"RV6003", E, "parameter not in the schema",
+     R"(Each parameter of the reward function is a variable of the task's schema,
+matched by name (a parameter with a constant default is a constant). Rename
+the parameter to the variable it stands for (the message lists close names;
+`revolvec tasks show TASK` lists them all), or add the variable to the
+schema.)"},
+    {"RV6004", E, "loop over a value",
+     R"(The reward language has no loops. `for i in range(N)` with a constant N and
+loops over the items of a components dictionary are unrolled; a loop over a
+vector, a `while` loop, or `break`/`continue` are not. Write the loop as a
+vector operation: `sum(v)`, `norm(a - b)`, `where(v > 0, v, 0)`.)"},
+    {"RV6005", E, "state kept between calls",
+     R"(A reward program sees one step and keeps nothing between steps: `global`,
+assignments to `self.` or function attributes, module-level lists and
+dictionaries that the function changes, and mutable default arguments all
+carry values from one call to the next. Give the quantity to the program as
+a schema variable (a previous action, a step counter) instead.)"},
+    {"RV6006", E, "attribute of an object",
+     R"(The function reads an attribute or calls a method of an object (`env.foo`,
+`self.sim.data.qpos`) that the reward program cannot see. Add the quantity to
+the task's schema and take it as a parameter of the function.)"},
+    {"RV6007", E, "unknown function",
+     R"(The call is neither a numpy, torch or math function with a counterpart in
+the reward language (docs/python_import.md lists them) nor a helper defined
+in the same file. Write it with the built-ins (`revolvec builtins`) or define
+the helper in the file.)"},
+    {"RV6008", E, "unsupported import",
+     R"(Only numpy, torch, math and typing are understood; a reward that needs
+another library (scipy, a simulator's module) cannot be translated. Write
+what it computes with numpy functions.)"},
+    {"RV6009", E, "construct not translated",
+     R"(A Python construct with no counterpart in the reward language: a
+comprehension, a lambda, `try`, `with`, `print`, element assignment into a
+vector, and others. Write the computation with expressions, conditionals and
+the built-in vector functions.)"},
+    {"RV6010", E, "value cannot be typed",
+     R"(The importer follows the type and shape of every value (float, int, bool,
+vector, matrix, mask) as the reward language checks them. This value breaks
+a rule: shapes that do not broadcast, the truth value of a vector, an index
+that is not a constant, `and`/`or` of numbers, a component that is not a
+number.)"},
+    {"RV6011", E, "return not translated",
+     R"(The function returns the total and a dictionary of components (or the
+total alone) on every path; each return gives the same keys. A return that
+is missing, gives other keys, or gives other values cannot be translated.)"},
+    {"RV6012", E, "name not defined",
+     R"(A name is read where Python would not have it: it is defined on one branch
+of an `if` only, is not defined at all, or the dictionary has no such key
+there.)"},
 };
 
 }  // namespace
