@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/evolve_commands.h"
 #include "cli/feedback_commands.h"
+#include "cli/report_commands.h"
 
 namespace {
 
@@ -298,6 +299,17 @@ Subcommand add_feedback(CLI::App& app) {
   return {cmd, [args] { return rv::cli::run_feedback(*args); }};
 }
 
+// `report RUN`: one HTML file showing the run (docs/report.md).
+Subcommand add_report(CLI::App& app) {
+  auto args = std::make_shared<rv::cli::ReportArgs>();
+  CLI::App* cmd = app.add_subcommand("report", "Write one self-contained HTML file that shows a run");
+  cmd->add_option("runs", args->runs, "The run directory (several with --compare)")->required();
+  cmd->add_option("-o,--output", args->output, "The HTML file (default RUN/report.html; --compare: compare.html)");
+  cmd->add_flag("--copy-media", args->copy_media, "Copy the videos beside the report (into FILE_media/)");
+  cmd->add_flag("--compare", args->compare, "Put several runs side by side: best so far per method, final table");
+  return {cmd, [args] { return rv::cli::run_report(*args); }};
+}
+
 // Every subcommand, declared in the order `revolvec --help` lists them.
 std::vector<Subcommand> add_subcommands(CLI::App& app) {
   std::vector<Subcommand> all{add_check(app), add_fmt(app), add_diff(app), add_eval(app), add_compile(app),
@@ -305,7 +317,8 @@ std::vector<Subcommand> add_subcommands(CLI::App& app) {
   for (std::vector<Subcommand> group : {add_reference(app), add_trajectories(app)}) {
     all.insert(all.end(), group.begin(), group.end());
   }
-  for (Subcommand s : {add_builtins(app), add_export(app), add_import(app), add_evolve(app), add_runs(app), add_llm(app), add_feedback(app)}) {
+  for (Subcommand s : {add_builtins(app), add_export(app), add_import(app), add_evolve(app), add_runs(app), add_llm(app), add_feedback(app),
+                      add_report(app)}) {
     all.push_back(s);
   }
   return all;

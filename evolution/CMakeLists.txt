@@ -73,5 +73,30 @@ add_library(rv_feedback_server STATIC
   feedback/feedback_admin.cpp
   feedback/feedback_server.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/embedded_web.cpp")
-target_link_libraries(rv_feedback_server PUBLIC rv_evolution PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(rv_feedback_server PUBLIC rv_evolution PRIVATE PkgConfig::HTTPLIB rv_report)
 revolvec_warnings(rv_feedback_server)
+
+# `revolvec report` (issue 21): the report model, the lineage through
+# Graphviz, and the page of evolution/report/web/ with uPlot (npm, pinned in
+# evolution/report/web/package-lock.json, installed by scripts/setup.sh)
+# compiled into the library, so the written file needs nothing else.
+set(report_web "${CMAKE_CURRENT_SOURCE_DIR}/report/web")
+set(uplot_dist "${report_web}/node_modules/uplot/dist")
+if(NOT EXISTS "${uplot_dist}/uPlot.iife.min.js")
+  message(FATAL_ERROR "uPlot is missing from ${report_web}/node_modules: run scripts/setup.sh")
+endif()
+revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_report_web.cpp"
+  NAMESPACE rv::evo FUNCTION embedded_report_web FILES
+  "report.html=${report_web}/report.html" "report.css=${report_web}/report.css" "report.js=${report_web}/report.js"
+  "compare.html=${report_web}/compare.html" "compare.js=${report_web}/compare.js"
+  "uPlot.iife.min.js=${uplot_dist}/uPlot.iife.min.js" "uPlot.min.css=${uplot_dist}/uPlot.min.css")
+add_library(rv_report STATIC
+  report/individual_files.cpp
+  report/report_model.cpp
+  report/report_json.cpp
+  report/compare_model.cpp
+  report/lineage_graph.cpp
+  report/report_page.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/embedded_report_web.cpp")
+target_link_libraries(rv_report PUBLIC rv_evolution)
+revolvec_warnings(rv_report)

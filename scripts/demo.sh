@@ -36,3 +36,8 @@ echo
 echo "== revolvec diff: the expert reward against the best evolved program"
 "$rv" runs best "$run" --emit "$run/best_program.rv" >/dev/null
 "$rv" diff envs/loop/expert.rv "$run/best_program.rv" || true
+
+echo
+echo "== revolvec report: the quick run as one HTML file (opens offline)"
+"$rv" report "$run" -o "$run/report.html"
+echo "open $run/report.html in a browser"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package revolvec needs to build, test and fuzz, and
-# the one npm package of the browser test (playwright-core, pinned in
-# tests/browser/package-lock.json) into tests/browser/node_modules.
+# two npm packages: the browser test's playwright-core (pinned in
+# tests/browser/package-lock.json, into tests/browser/node_modules) and the
+# report's uPlot (pinned in evolution/report/web/package-lock.json).
 #
 # Idempotent and non-interactive: packages already present are not touched,
 # and apt is only called when something is missing. Runs as root or through
@@ -41,6 +42,8 @@ packages=(
   # the feedback page's browser test: Debian's Chromium, driven headless by
   # playwright-core (never a browser download)
   chromium
+  # `revolvec report`: Graphviz lays out the lineage graph
+  graphviz
 )
 # Node.js and npm run the browser test; machines that come with them (from
 # another source) keep theirs.
@@ -48,16 +51,24 @@ command -v node >/dev/null || packages+=(nodejs)
 command -v npm >/dev/null || packages+=(npm)
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-install_browser_test() {
-  local dir="$root/tests/browser" want have
-  want="$(sed -n 's/.*"playwright-core": "\([0-9.]*\)".*/\1/p' "$dir/package.json")"
-  have="$(sed -n 's/.*"version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/playwright-core/package.json" 2>/dev/null | head -1 || true)"
+# An npm folder's pinned package (its package.json and package-lock.json),
+# installed unless node_modules already holds that version.
+install_npm_folder() {
+  local dir="$root/$1" package="$2" want have
+  want="$(sed -n "s/.*\"$package\": \"\([0-9.]*\)\".*/\1/p" "$dir/package.json")"
+  have="$(sed -n 's/.*"version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/$package/package.json" 2>/dev/null | head -1 || true)"
   if [ "$want" = "$have" ]; then
-    echo "setup: playwright-core $have present"
+    echo "setup: $package $have present"
     return
   fi
-  echo "setup: installing playwright-core $want into tests/browser/node_modules"
+  echo "setup: installing $package $want into $1/node_modules"
   (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+}
+# The browser tests' playwright-core, and uPlot, which the build inlines
+# into `revolvec report`'s page (the build stops without it).
+install_npm_packages() {
+  install_npm_folder tests/browser playwright-core
+  install_npm_folder evolution/report/web uplot
 }
 
 missing=()
@@ -69,7 +80,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  install_browser_test
+  install_npm_packages
   exit 0
 fi
 
@@ -88,4 +99,4 @@ export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "setup: done"
-install_browser_test
+install_npm_packages

@@ -193,3 +193,24 @@ set_tests_properties(python_package PROPERTIES ENVIRONMENT
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python;REVOLVEC_BIN=$<TARGET_FILE:revolvec>;REVOLVEC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 add_test(NAME python_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.sh" "${Python3_EXECUTABLE}"
          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/python_install_tmp")
+
+# `revolvec report` (tests/report/, evolution/report/): the report model
+# read from small fake-trainer runs, its JSON, the lineage graph and each
+# kind of bad input; then the page itself in Chromium.
+add_executable(rv_report_tests
+  report/main.cpp
+  report/report_model_test.cpp
+  report/served_report_test.cpp
+  evolution/support.cpp)
+target_link_libraries(rv_report_tests PRIVATE rv_report rv_feedback_server rv_evolution PkgConfig::HTTPLIB doctest::doctest)
+target_include_directories(rv_report_tests PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rv_report_tests PRIVATE
+  REVOLVEC_BINARY="$<TARGET_FILE:revolvec>" FAKE_TRAINER="$<TARGET_FILE:rv_fake_trainer>"
+  REVOLVEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_tmp")
+add_dependencies(rv_report_tests revolvec rv_fake_trainer)
+revolvec_warnings(rv_report_tests)
+add_test(NAME report COMMAND rv_report_tests)
+add_test(NAME report_browser COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh"
+         $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/report_browser_artifacts")
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -11,6 +11,7 @@
 
 #include "compiler/support/embedded_file.h"
 #include "evolution/feedback/feedback_api.h"
+#include "evolution/report/report_page.h"
 
 namespace rv::evo {
 
@@ -62,9 +63,10 @@ const std::string_view* web_asset(const std::string& name) {
 }
 
 struct FeedbackServer::Impl {
-  explicit Impl(const std::string& run_dir) : api(run_dir) { routes(); }
+  explicit Impl(const std::string& dir) : run_dir(dir), api(dir) { routes(); }
   void routes();
   void pages();
+  std::string run_dir;
   FeedbackApi api;
   httplib::Server server;
 };
@@ -84,6 +86,16 @@ void FeedbackServer::Impl::pages() {
       page(res, file);
     });
   }
+  // A fresh `revolvec report` of the run, for the admin (docs/report.md).
+  server.Get("/admin/report", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!api.allowed(token_of(req), "admin")) {
+      res.status = 403;
+      res.set_content("403: the report needs the admin's link.\n", "text/plain");
+      return;
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(served_report_page(run_dir, token_of(req)), "text/html; charset=utf-8");
+  });
   server.Get(R"(/static/([a-z_]+\.(css|js)))", [](const httplib::Request& req, httplib::Response& res) {
     std::string name = req.matches[1];
     if (!web_asset(name)) {

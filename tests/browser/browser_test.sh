@@ -9,16 +9,7 @@
 # Usage: browser_test.sh REVOLVEC FAKE_TRAINER OUT
 set -euo pipefail
 rv="$1"; fake="$2"; out="$3"
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
-if [ ! -x /usr/bin/chromium ]; then
-  echo "SKIP: /usr/bin/chromium is not installed (scripts/setup.sh installs Debian's chromium)"
-  exit 77
-fi
-if [ ! -f "$here/node_modules/playwright-core/package.json" ]; then
-  echo "FAIL: playwright-core is missing from tests/browser/node_modules: run scripts/setup.sh"
-  exit 1
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/require_browser.sh"
 rm -rf "$out"; mkdir -p "$out/screenshots"
 run="$out/run"
 pids=()

@@ -26,11 +26,15 @@ action="$1"
 dir="$2"
 hide="${4:-}"
 
-# A TCP port nobody listens on (bash's /dev/tcp: a refused connection).
+# A TCP port nobody listens on (bash's /dev/tcp: a refused connection),
+# below the kernel's ephemeral range: a port there can be the local end of
+# another test's outgoing connection, which refuses a connect but not a bind.
 free_port() {
-  local p
+  local p low
+  low="$(cut -f1 /proc/sys/net/ipv4/ip_local_port_range 2>/dev/null || echo 32768)"
+  [ "$low" -gt 12000 ] || low=32768
   for _ in $(seq 200); do
-    p=$((20000 + RANDOM % 40000))
+    p=$((10000 + RANDOM % (low - 10000)))
     if ! (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then echo "$p"; return 0; fi
   done
   echo "cluster.sh: no free port found" >&2

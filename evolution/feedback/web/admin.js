@@ -4,6 +4,7 @@
 "use strict";
 
 const token = new URLSearchParams(location.search).get("token") || "";
+document.getElementById("report-link").href = "/admin/report?token=" + encodeURIComponent(token);
 const $ = (id) => document.getElementById(id);
 
 async function api(path, options = {}) {
