@@ -29,6 +29,33 @@ bool shape_fits(const pyb::array& a, pyb::ssize_t skip, uint32_t width, uint32_t
   return dims == 2 && rows && a.shape(skip) == rows && a.shape(skip + 1) == width / rows;
 }
 
+// Marks the slots `e` reads: an element or a slice of an input reads only
+// those slots, an input used whole reads all of its own.
+void mark_reads(const checked::Expr& e, std::vector<bool>& read) {
+  bool input_arg = !e.args.empty() && e.args[0]->op == checked::Op::Input;
+  if (input_arg && (e.op == checked::Op::Index || e.op == checked::Op::Slice)) {
+    uint32_t first = e.args[0]->slot + e.start;
+    uint32_t count = e.op == checked::Op::Index ? 1 : e.type.width();
+    std::fill(read.begin() + first, read.begin() + first + count, true);
+    return;
+  }
+  if (e.op == checked::Op::Input) {
+    std::fill(read.begin() + e.slot, read.begin() + e.slot + e.type.width(), true);
+  }
+  for (const checked::ExprPtr& arg : e.args) mark_reads(*arg, read);
+}
+
+std::vector<uint32_t> slots_read(const checked::Program& program) {
+  std::vector<bool> read(program.slot_count, false);
+  for (const checked::Local& local : program.locals) mark_reads(*local.value, read);
+  mark_reads(*program.total, read);
+  std::vector<uint32_t> slots;
+  for (uint32_t s = 0; s < program.slot_count; ++s) {
+    if (read[s]) slots.push_back(s);
+  }
+  return slots;
+}
+
 }  // namespace
 
 pyb::array as_number_array(pyb::handle value, const std::string& what) {
@@ -70,6 +97,7 @@ InputLayout::InputLayout(const Schema& schema, const checked::Program& program)
   for (const checked::Input& input : program.inputs) {
     if (input.used) read_.push_back({input.name, {input.slot, input.slot + input.type.width()}});
   }
+  slots_read_ = slots_read(program);
 }
 
 const InputLayout::Variable& InputLayout::find(const std::string& name) const {
@@ -141,8 +169,9 @@ InputLayout::Batch InputLayout::fill_batch(pyb::handle variables) const {
 }
 
 // An (N, slots) array: read in place when it is float64 in Fortran order
-// (slot after slot, the JIT's layout); otherwise only the slots the program
-// reads are copied into that layout, the rest left 0.
+// (slot after slot, the JIT's layout); otherwise only the slots the
+// program's expressions read (box 15 reads 6 of its 376-value observation)
+// are copied into that layout, the rest left 0.
 InputLayout::Batch InputLayout::batch_from_array(pyb::array a) const {
   int64_t n = a.shape(0);
   bool fortran = (a.flags() & pyb::array::f_style) != 0;
@@ -154,10 +183,14 @@ InputLayout::Batch InputLayout::batch_from_array(pyb::array a) const {
   Doubles soa({static_cast<pyb::ssize_t>(slot_count_), static_cast<pyb::ssize_t>(n)});
   double* out = soa.mutable_data();
   std::fill(out, out + static_cast<int64_t>(slot_count_) * n, 0.0);
-  for (const auto& [name, range] : read_) {
-    for (uint32_t s = range.first; s < range.second; ++s) {
+  // A transpose in tiles of environments, so the rows a tile reads stay in
+  // cache while each of their slots is copied out.
+  constexpr int64_t tile = 64;
+  for (int64_t i0 = 0; i0 < n; i0 += tile) {
+    int64_t i1 = std::min(n, i0 + tile);
+    for (uint32_t s : slots_read_) {
       double* dst = out + static_cast<int64_t>(s) * n;
-      for (int64_t i = 0; i < n; ++i) dst[i] = src[i * slot_count_ + s];
+      for (int64_t i = i0; i < i1; ++i) dst[i] = src[i * slot_count_ + s];
     }
   }
   return {soa, soa.data(), n};

@@ -61,6 +61,7 @@ class InputLayout {
 
   std::vector<Variable> variables_;  // every name of the schema, base variables and slices
   std::vector<std::pair<std::string, std::pair<uint32_t, uint32_t>>> read_;  // input, [slot, end)
+  std::vector<uint32_t> slots_read_;  // every slot an expression reads, ascending
   uint32_t slot_count_ = 0;
 };
 

@@ -53,18 +53,37 @@ pyb::tuple Reward::call(pyb::handle variables) {
 
 namespace {
 
-// Whether any of the n values is NaN or infinite: all exponent bits set. A
-// loop the compiler vectorises, so the common all-finite batch costs a
-// fraction of a nanosecond per value.
+using Doubles2 = double __attribute__((vector_size(16)));
+using Bits2 = uint64_t __attribute__((vector_size(16)));
+
+// The bits of x - x for two values: all zero when both are finite.
+inline Bits2 difference_bits(const double* values) {
+  Doubles2 x;
+  std::memcpy(&x, values, sizeof x);
+  Doubles2 d = x - x;
+  Bits2 b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
+
+// Whether any of the n values is NaN or infinite. x - x is +0.0 (all bits
+// zero) for every finite x and a NaN otherwise, so the bitwise or of the
+// differences is zero exactly when all are finite. Written in SSE2-sized
+// lanes of GCC's vector extension with four accumulators, which keeps the
+// scan at a fraction of a nanosecond per value.
 bool any_nonfinite(const double* values, int64_t n) {
-  constexpr uint64_t exponent = 0x7ff0000000000000ULL;
-  uint64_t bad = 0;
-  for (int64_t i = 0; i < n; ++i) {
-    uint64_t bits;
-    std::memcpy(&bits, values + i, sizeof bits);
-    bad |= static_cast<uint64_t>((bits & exponent) == exponent);
+  Bits2 a = {}, b = {}, c = {}, d = {};
+  int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    a |= difference_bits(values + i);
+    b |= difference_bits(values + i + 2);
+    c |= difference_bits(values + i + 4);
+    d |= difference_bits(values + i + 6);
   }
-  return bad != 0;
+  Bits2 all = a | b | c | d;
+  bool bad = (all[0] | all[1]) != 0;
+  for (; i < n; ++i) bad = bad || !(values[i] - values[i] == 0.0);
+  return bad;
 }
 
 }  // namespace

@@ -167,6 +167,15 @@ class BatchTest(unittest.TestCase):
         grad = torch.from_numpy(self.slots.copy()).requires_grad_()
         self.assert_matches_rows(*self.reward.batch(grad))
 
+    def test_c_order_copies_exactly_the_slots_read(self):
+        for name in ["box15_revolve_humanoid.rv", "box17_revolve_door.rv", "box13_revolve_driving.rv"]:
+            reward = revolvec.compile(SOURCE / "examples/paper" / name)
+            x = np.random.default_rng(1).normal(size=(70, reward.program.slot_count))
+            in_place, _ = reward.batch(np.asfortranarray(x))
+            np.testing.assert_array_equal(reward.batch(x)[0], in_place)
+            np.testing.assert_array_equal(reward.batch(x.astype(np.float32))[0],
+                                          reward.batch(np.asfortranarray(x.astype(np.float32).astype(np.float64)))[0])
+
     def test_dict_of_arrays(self):
         by_name = {"observation": self.slots[:, 0:4], "action": self.slots[:, 4]}
         self.assert_matches_rows(*self.reward.batch(by_name))
@@ -252,6 +261,12 @@ class ErrorTest(unittest.TestCase):
         with self.assertRaisesRegex(revolvec.NonFiniteError, "environment 1: "):
             strict.batch({"pole_angle": np.array([1.0, -1.0, 2.0])})
         self.assertIsInstance(revolvec.NonFiniteError("x"), ArithmeticError)
+        for bad in range(19):  # every place of the vectorised scan and of its tail
+            angles = np.ones(19)
+            angles[bad] = -1.0
+            with self.assertRaisesRegex(revolvec.NonFiniteError, f"environment {bad}: "):
+                strict.batch({"pole_angle": angles})
+        self.assertEqual(strict.batch({"pole_angle": np.ones(19)})[0].tolist(), [1.0] * 19)
         bounded = program.compile(nonfinite="bound", bound=100.0)
         total, parts = bounded({"pole_angle": 0.0})  # log(0) = -inf
         self.assertEqual(parts["up"], -100.0)
