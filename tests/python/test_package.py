@@ -443,7 +443,7 @@ class DocsTest(unittest.TestCase):
     def test_the_first_example_of_docs_python_md_runs(self):
         text = (SOURCE / "docs/python.md").read_text()
         example = text.split("```python\n", 1)[1].split("```", 1)[0]
-        self.assertLessEqual(len(example.strip().splitlines()), 20)
+        self.assertLessEqual(len(example.strip().splitlines()), 12)
 
         class Pendulum(ToyEnv):  # InvertedPendulum's observation: cart, angle, and their velocities
             def step(self, action):
