@@ -196,7 +196,8 @@ add_test(NAME python_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/in
 
 # `revolvec report` (tests/report/, evolution/report/): the report model
 # read from small fake-trainer runs, its JSON, the lineage graph and each
-# kind of bad input; then the page itself in Chromium.
+# kind of bad input; then the page itself in Chromium, and the size of a
+# paper-sized run's report.
 add_executable(rv_report_tests
   report/main.cpp
   report/report_model_test.cpp
@@ -214,3 +215,7 @@ add_test(NAME report COMMAND rv_report_tests)
 add_test(NAME report_browser COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/report_browser_artifacts")
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The report of a 7x16 fake-trainer run without videos stays under 5 MB (the size only; bench/report_size.sh times it).
+add_test(NAME report_size COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report/report_size_test.sh"
+         $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/report_size_artifacts")
+set_tests_properties(report_size PROPERTIES TIMEOUT 180)

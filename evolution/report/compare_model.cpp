@@ -27,9 +27,40 @@ ComparedRun compared(const RunReport& r) {
   return c;
 }
 
+// Appends the mean, lowest and highest of v (nothing when v is empty).
+void push_summary(const std::vector<double>& v, std::vector<std::optional<double>>& mean,
+                  std::vector<std::optional<double>>& low, std::vector<std::optional<double>>& high) {
+  if (v.empty()) {
+    mean.push_back(std::nullopt), low.push_back(std::nullopt), high.push_back(std::nullopt);
+    return;
+  }
+  double sum = 0;
+  for (double x : v) sum += x;
+  mean.push_back(sum / static_cast<double>(v.size()));
+  low.push_back(*std::min_element(v.begin(), v.end()));
+  high.push_back(*std::max_element(v.begin(), v.end()));
+}
+
+// A run's best so far once it has trained `steps` environment steps: that
+// of the last generation ended by then; none before its first generation
+// ended or past the steps the run reached.
+std::optional<double> best_at_steps(const ComparedRun& r, int64_t steps) {
+  if (r.cumulative_steps.empty() || steps > r.cumulative_steps.back()) return std::nullopt;
+  auto ended = std::upper_bound(r.cumulative_steps.begin(), r.cumulative_steps.end(), steps);
+  if (ended == r.cumulative_steps.begin()) return std::nullopt;
+  return r.best_so_far[static_cast<std::size_t>(ended - r.cumulative_steps.begin() - 1)];
+}
+
+std::vector<int64_t> steps_axis(const std::vector<ComparedRun>& runs) {
+  std::set<int64_t> all;
+  for (const ComparedRun& r : runs) all.insert(r.cumulative_steps.begin(), r.cumulative_steps.end());
+  return {all.begin(), all.end()};
+}
+
 // Mean, lowest and highest best-so-far at each generation over the runs
-// that reached it; a run that stopped early leaves the later ones.
-void fill_band(const std::vector<ComparedRun>& runs, MethodBand& m) {
+// that reached it (a run that stopped early leaves the later ones), the
+// same at each point of the steps axis, and the final best's spread.
+void fill_band(const std::vector<ComparedRun>& runs, const std::vector<int64_t>& steps, MethodBand& m) {
   std::size_t length = 0;
   for (std::size_t k : m.runs) length = std::max(length, runs[k].best_so_far.size());
   for (std::size_t g = 0; g < length; ++g) {
@@ -37,15 +68,14 @@ void fill_band(const std::vector<ComparedRun>& runs, MethodBand& m) {
     for (std::size_t k : m.runs) {
       if (g < runs[k].best_so_far.size() && runs[k].best_so_far[g]) v.push_back(*runs[k].best_so_far[g]);
     }
-    if (v.empty()) {
-      m.mean.push_back(std::nullopt), m.low.push_back(std::nullopt), m.high.push_back(std::nullopt);
-      continue;
+    push_summary(v, m.mean, m.low, m.high);
+  }
+  for (int64_t s : steps) {
+    std::vector<double> v;
+    for (std::size_t k : m.runs) {
+      if (std::optional<double> b = best_at_steps(runs[k], s)) v.push_back(*b);
     }
-    double sum = 0;
-    for (double x : v) sum += x;
-    m.mean.push_back(sum / static_cast<double>(v.size()));
-    m.low.push_back(*std::min_element(v.begin(), v.end()));
-    m.high.push_back(*std::max_element(v.begin(), v.end()));
+    push_summary(v, m.by_steps.mean, m.by_steps.low, m.by_steps.high);
   }
   std::vector<double> finals;
   for (std::size_t k : m.runs) {
@@ -80,11 +110,16 @@ RunComparison compare_runs(const std::vector<RunReport>& reports) {
     auto it = std::find_if(c.methods.begin(), c.methods.end(), [&](const MethodBand& m) {
       return m.method == c.runs.back().method;
     });
-    if (it == c.methods.end()) it = c.methods.insert(c.methods.end(), MethodBand{c.runs.back().method, {}, {}, {}, {}, {}, {}});
+    if (it == c.methods.end()) {
+      MethodBand fresh;
+      fresh.method = c.runs.back().method;
+      it = c.methods.insert(c.methods.end(), fresh);
+    }
     it->runs.push_back(c.runs.size() - 1);
     if (r.overview.state == "running") c.gaps.push_back(fmt::format("{} is still running: its curve is a snapshot", r.overview.run));
   }
-  for (MethodBand& m : c.methods) fill_band(c.runs, m);
+  c.steps = steps_axis(c.runs);
+  for (MethodBand& m : c.methods) fill_band(c.runs, c.steps, m);
   if (tasks.size() > 1) {
     c.gaps.push_back(fmt::format("the runs are of {} different tasks: their fitness is not on one scale", tasks.size()));
   }
@@ -100,9 +135,12 @@ json to_json(const RunComparison& c) {
   }
   for (const MethodBand& m : c.methods) {
     methods.push_back({{"method", m.method}, {"runs", m.runs}, {"mean", opts(m.mean)}, {"low", opts(m.low)},
-                       {"high", opts(m.high)}, {"final_mean", opt(m.final_mean)}, {"final_sd", opt(m.final_sd)}});
+                       {"high", opts(m.high)},
+                       {"by_steps", {{"mean", opts(m.by_steps.mean)}, {"low", opts(m.by_steps.low)},
+                                     {"high", opts(m.by_steps.high)}}},
+                       {"final_mean", opt(m.final_mean)}, {"final_sd", opt(m.final_sd)}});
   }
-  return {{"runs", runs}, {"methods", methods}, {"gaps", c.gaps}};
+  return {{"runs", runs}, {"methods", methods}, {"steps", c.steps}, {"gaps", c.gaps}};
 }
 
 }  // namespace rv::evo

@@ -3,7 +3,9 @@
 // Usage:
 //   node report_page.test.mjs REPORT.html SCREENSHOT.png
 // The run behind it has one individual with a playable video and one with
-// a broken video file. Exits non-zero with a message at the first failed
+// a broken video file, and the LLM rows of report_browser_test.sh's
+// llm_rows (16 calls, 1 failed; 9 of 12 proposals checked on the first
+// reply, all 12 after repair). Exits non-zero with a message at the first failed
 // check.
 import { chromium } from "playwright-core";
 import { pathToFileURL } from "node:url";
@@ -28,6 +30,18 @@ async function plotsDrawn(page) {
   }));
   assert.ok(inked.length >= count && inked.every((n) => n > 100), `every plot canvas has ink: ${inked}`);
   return count;
+}
+
+// The LLM parts: the compile-rate plot is there with its two lines over the
+// three generations, and the overview gives the calls, tokens and cost.
+async function llmParts(page) {
+  const marks = await page.locator("#plot-compile").getAttribute("data-marks", { timeout: 5000 });
+  assert.equal(marks, "6", "the compile-rate plot draws two lines of three generations");
+  const rows = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll("#overview-table tr")]
+    .map((tr) => [tr.querySelector("th").textContent, tr.querySelector("td").textContent])));
+  assert.equal(rows["LLM"], "16 calls (1 failed), 16980 tokens, cost 0.0238", "the overview's LLM use");
+  assert.equal(rows["programs that checked"], "9 of 12 on the first reply (75%), 12 after repair (100%)",
+    "the overview's compile rates");
 }
 
 async function lineageLinks(page) {
@@ -88,10 +102,11 @@ try {
   const png = await page.screenshot({ path: shot });
   const stats = await notBlank(page, png);
   const plots = await plotsDrawn(page);
+  await llmParts(page);
   const nodes = await lineageLinks(page);
   await videos(page);
   assert.deepEqual(errors, [], "no console errors");
-  console.log(`report page: ${plots} plots drawn, ${nodes} lineage links, a video plays, the broken one is marked, ` +
+  console.log(`report page: ${plots} plots drawn (compile rates among them), LLM overview, ${nodes} lineage links, a video plays, the broken one is marked, ` +
     `screenshot ${JSON.stringify(stats)}`);
 } finally {
   await browser.close();

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -246,6 +247,47 @@ TEST_CASE("comparison: runs grouped by method, a band over seeds, the final tabl
   std::string page = compare_page(c);
   CHECK(page.find("<script src") == std::string::npos);
   CHECK(page.find("revolve · offline · auto") != std::string::npos);
+}
+
+TEST_CASE("comparison: the band against cumulative environment steps") {
+  RunReport a = read_report(auto_run());
+  RunReport b = a;
+  b.overview.seed = 8;
+  for (GenerationReport& g : b.generations) {
+    *g.overall.best_so_far += 0.5;
+    g.overall.cumulative_steps *= 2;  // b trains twice as long per generation
+  }
+  const std::vector<GenerationReport>& ga = a.generations;
+  REQUIRE(ga.size() == 3);
+  REQUIRE(ga[0].overall.cumulative_steps > 0);
+  RunComparison c = compare_runs({a, b});
+  REQUIRE(c.methods.size() == 1);
+  REQUIRE(std::is_sorted(c.steps.begin(), c.steps.end()));
+  REQUIRE(std::adjacent_find(c.steps.begin(), c.steps.end()) == c.steps.end());
+  for (const RunReport* r : {&a, &b}) {
+    for (const GenerationReport& g : r->generations) {
+      CHECK(std::find(c.steps.begin(), c.steps.end(), g.overall.cumulative_steps) != c.steps.end());
+    }
+  }
+  const SeedBand& band = c.methods[0].by_steps;
+  REQUIRE(band.mean.size() == c.steps.size());
+  // At a's first generation only a has ended one; at b's last only b is still there.
+  CHECK(c.steps.front() == ga[0].overall.cumulative_steps);
+  CHECK(*band.mean.front() == doctest::Approx(*ga[0].overall.best_so_far));
+  CHECK(*band.low.front() == *band.high.front());
+  CHECK(c.steps.back() == 2 * ga[2].overall.cumulative_steps);
+  CHECK(*band.mean.back() == doctest::Approx(*ga[2].overall.best_so_far + 0.5));
+  // At a's last step count both count: a at its last generation, b at the last it had ended by then.
+  auto at = std::find(c.steps.begin(), c.steps.end(), ga[2].overall.cumulative_steps) - c.steps.begin();
+  std::size_t b_gen = 0;
+  while (b_gen + 1 < 3 && b.generations[b_gen + 1].overall.cumulative_steps <= ga[2].overall.cumulative_steps) ++b_gen;
+  double x = *ga[2].overall.best_so_far, y = *b.generations[b_gen].overall.best_so_far;
+  CHECK(*band.low[at] == doctest::Approx(std::min(x, y)));
+  CHECK(*band.high[at] == doctest::Approx(std::max(x, y)));
+  CHECK(*band.mean[at] == doctest::Approx((x + y) / 2));
+  nlohmann::json j = to_json(c);
+  CHECK(j["steps"].size() == c.steps.size());
+  CHECK(j["methods"][0]["by_steps"]["mean"].size() == c.steps.size());
 }
 
 TEST_CASE("report model: Bradley-Terry ratings carry their intervals") {

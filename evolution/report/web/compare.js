@@ -1,6 +1,7 @@
 // The comparison page's script: reads the runs and methods (the JSON in
 // #report-data, written by evolution/report/compare_model.cpp) and draws
-// each method's mean best-so-far with its band (uPlot bands) and the tables.
+// each method's mean best-so-far with its band (uPlot bands), against the
+// generation and against cumulative environment steps, and the tables.
 "use strict";
 (function () {
   const data = JSON.parse(document.getElementById("report-data").textContent);
@@ -14,34 +15,41 @@
   const fmt = (x) => x === null || x === undefined ? "–" : Number(x).toPrecision(4);
   const alpha = (hex) => hex + "33";
 
-  function curves() {
-    const box = document.getElementById("plot-compare");
-    const length = Math.max(0, ...data.methods.map((m) => m.mean.length));
-    if (length === 0) return box.appendChild(el("p", { class: "gap" }, "No run has a generation with a fitness yet."));
-    const xs = Array.from({ length: length }, (_, g) => g);
-    const pad = (v) => xs.map((g) => g < v.length ? v[g] : null);
-    const series = [{ label: "generation" }], values = [xs], bands = [];
+  // One plot of every method's mean best-so-far and its band against xs;
+  // bandOf(method) gives {mean, low, high}, one value per x (or shorter).
+  function bands(box, title, xLabel, xs, bandOf, incrs) {
+    if (xs.length === 0) return box.appendChild(el("p", { class: "gap" }, "No run has a generation with a fitness yet."));
+    const pad = (v) => xs.map((_, i) => i < v.length ? v[i] : null);
+    const series = [{ label: xLabel }], values = [xs], fills = [];
     data.methods.forEach((m, k) => {
-      const c = palette[k % palette.length];
+      const c = palette[k % palette.length], b = bandOf(m);
       series.push({ label: m.method + " (" + m.runs.length + " runs)", stroke: c, width: 2.5, spanGaps: true,
         points: { show: true, size: 5 } });
       series.push({ label: "highest", stroke: alpha(c), width: 1, spanGaps: true, points: { show: false } });
       series.push({ label: "lowest", stroke: alpha(c), width: 1, spanGaps: true, points: { show: false } });
-      values.push(pad(m.mean), pad(m.high), pad(m.low));
-      const hi = series.length - 2, lo = series.length - 1;
-      bands.push({ series: [hi, lo], fill: alpha(c) });
+      values.push(pad(b.mean), pad(b.high), pad(b.low));
+      fills.push({ series: [series.length - 2, series.length - 1], fill: alpha(c) });
     });
-    box.dataset.plot = "best so far";
+    box.dataset.plot = title;
     new uPlot({
-      title: "best so far against generation", width: Math.max(320, box.clientWidth || 900), height: 320,
-      scales: { x: { time: false } }, series: series, bands: bands,
-      axes: [{ label: "generation", incrs: [1, 2, 5, 10, 20, 50] }, { label: "fitness" }],
+      title: title, width: Math.max(320, box.clientWidth || 900), height: 320,
+      scales: { x: { time: false } }, series: series, bands: fills,
+      axes: [incrs ? { label: xLabel, incrs: incrs } : { label: xLabel }, { label: "fitness" }],
       hooks: { draw: [(u) => {
         let marks = 0;
         u.data.forEach((col, k) => { if (k > 0 && u.series[k].show) for (const v of col) if (v !== null && isFinite(v)) marks++; });
         box.dataset.marks = String(marks);
       }] },
     }, values, box);
+  }
+
+  function curves() {
+    const length = Math.max(0, ...data.methods.map((m) => m.mean.length));
+    bands(document.getElementById("plot-compare"), "best so far against generation", "generation",
+      Array.from({ length: length }, (_, g) => g), (m) => m, [1, 2, 5, 10, 20, 50]);
+    const anyFitness = data.methods.some((m) => m.by_steps.mean.some((v) => v !== null));
+    bands(document.getElementById("plot-compare-steps"), "best so far against environment steps",
+      "cumulative environment steps", anyFitness ? data.steps : [], (m) => m.by_steps);
   }
 
   function table(id, head, rows) {
