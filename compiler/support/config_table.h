@@ -464,9 +464,9 @@ KeySpec records(std::string name, F field, const Table<Item>& items, std::string
   };
   k.item_keys = item_keys;
   k.append = [field](void* r, std::size_t index) -> void* {
-    auto& items = field(*static_cast<Root*>(r));
-    if (index == 0) items.clear();  // a document's [[name]] replaces what the root held
-    return &items.emplace_back();
+    auto& list = field(*static_cast<Root*>(r));
+    if (index == 0) list.clear();  // a document's [[name]] replaces what the root held
+    return &list.emplace_back();
   };
   return k;
 }
