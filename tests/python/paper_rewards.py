@@ -1,7 +1,7 @@
 """Reference values for the paper's reward functions, computed by the printed
-Python itself (appendix G, boxes 13-18, with the text extraction's broken
-line wraps repaired and nothing else changed), plus the expert rewards of
-appendix C written from their equations.
+Python itself (appendix G, boxes 13-18, read from the transcriptions in
+tests/data/python_rewards/paper/, and box 12, the mutation of box 14),
+plus the expert rewards of appendix C written from their equations.
 
 Writes tests/data/paper_rewards.json: for each reward, a few hundred random
 inputs (with edge values at the branch boundaries) and the total and
@@ -18,90 +18,28 @@ import sys
 
 import numpy as np
 
-# ----------------------------------------------------------------- box 13
+# ----------------------------------------------------------------- boxes 13-18
+
+# The printed functions, typed in once: the import test's transcriptions
+# (tests/data/python_rewards/paper/, each file's header says what was
+# repaired), loaded here as they are.
+PAPER = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'python_rewards', 'paper')
 
 
-def box13(curr_x, curr_y, speed, collision, min_pos, action_list):
-    collision_penalty = -100
-    inactivity_penalty = -10
-    speed_reward_weight = 2.0
-    position_reward_weight = 1.0
-    smoothness_reward_weight = 0.5
-    speed_temp = 0.5
-    position_temp = 0.1
-    smoothness_temp = 0.1
-    reward_components = {
-        "collision_penalty": 0,
-        "inactivity_penalty": 0,
-        "speed_reward": 0,
-        "position_reward": 0,
-        "smoothness_reward": 0
-    }
-    if collision:
-        reward_components["collision_penalty"] = collision_penalty
-    if speed < 4.5:
-        reward_components["inactivity_penalty"] = inactivity_penalty
-    if 9.0 <= speed <= 10.5:
-        speed_score = 1 - np.abs(speed - 9.75) / 1.75
-    else:
-        speed_score = -1
-    reward_components["speed_reward"] = speed_reward_weight * (1 / (1 + np.exp(-speed_score / speed_temp)))
-    position_score = np.exp(-min_pos / position_temp)
-    reward_components["position_reward"] = position_reward_weight * position_score
-    steering_smoothness = -np.std(action_list)
-    reward_components["smoothness_reward"] = smoothness_reward_weight * np.exp(steering_smoothness / smoothness_temp)
-    total_reward = 0
-    if reward_components["collision_penalty"] < 0:
-        total_reward = reward_components["collision_penalty"]
-    elif reward_components["inactivity_penalty"] < 0:
-        total_reward = reward_components["inactivity_penalty"]
-    else:
-        total_reward = sum(reward_components.values())
-    total_reward = np.clip(total_reward, -1, 1)
-    return total_reward, reward_components
-
-# ----------------------------------------------------------------- box 14
+def printed(file):
+    path = os.path.join(PAPER, file)
+    namespace = {}
+    with open(path, encoding='utf-8') as f:
+        exec(compile(f.read(), path, 'exec'), namespace)
+    return namespace['compute_reward']
 
 
-def box14(curr_x, curr_y, speed, collision, action_list, total_step_counter,
-          episode_step_counter, min_pos, distance):
-    temp_collision = 5.0
-    temp_inactivity = 10.0
-    temp_centering = 2.0
-    temp_speed = 2.0
-    temp_smoothness = 1.0
-    temp_proximity = 2.0
-    reward_components = {
-        'collision_penalty': 0,
-        'inactivity_penalty': 0,
-        'lane_centering_bonus': 0,
-        'speed_regulation_bonus': 0,
-        'smooth_driving_bonus': 0,
-        'front_distance_bonus': 0
-    }
-    reward_components['collision_penalty'] = np.exp(-temp_collision) if collision else 0
-    inactivity_threshold = 4.5
-    if speed < inactivity_threshold and not collision:
-        reward_components['inactivity_penalty'] = np.exp(-temp_inactivity * (
-            inactivity_threshold - speed))
-    max_distance_from_center = 2.0
-    reward_components['lane_centering_bonus'] = np.exp(-temp_centering * min_pos)
-    ideal_speed = (9.0 + 10.5) / 2
-    speed_range = 10.5 - 9.0
-    reward_components['speed_regulation_bonus'] = np.exp(-temp_speed * (abs(speed -
-        ideal_speed) / speed_range))
-    max_steering_variance = 0.1
-    smoothness_factor = np.std(action_list)
-    reward_components['smooth_driving_bonus'] = np.exp(-temp_smoothness * (
-        smoothness_factor / max_steering_variance))
-    max_distance_view = 20
-    reward_components['front_distance_bonus'] = np.clip(distance / max_distance_view,
-        0, 1)
-    total_reward = sum(reward_components.values())
-    if collision or speed < inactivity_threshold:
-        total_reward = -1
-    total_reward = np.clip(total_reward, -1, 1)
-    return total_reward, reward_components
+box13 = printed('box13_driving_revolve.py')
+box14 = printed('box14_driving_revolve_auto.py')
+box15 = printed('box15_humanoid_revolve.py')
+box16 = printed('box16_humanoid_revolve_auto.py')
+box17 = printed('box17_door_revolve.py')
+box18 = printed('box18_door_revolve_auto.py')
 
 # ----------------------------------------------------------------- box 12 (mutation of box 14)
 
@@ -119,90 +57,6 @@ def box12(curr_x, curr_y, speed, collision, action_list, total_step_counter,
     if collision or speed < 4.5:
         total_reward = -1
     return np.clip(total_reward, -1, 1), c
-
-# ----------------------------------------------------------------- box 15
-
-
-def box15(observation):
-    speed_temp = 0.1
-    orientation_temp = 0.05
-    health_temp = 1.0
-    speed = observation[22]
-    z_position = observation[0]
-    orientation = observation[1:5]
-    speed_reward = np.exp(speed * speed_temp) - 1
-    orientation_penalty = -np.var(orientation) * orientation_temp
-    health_penalty = 0 if 1.0 < z_position < 2.0 else -np.exp(-abs(z_position - 1.5) * health_temp)
-    total_reward = speed_reward + orientation_penalty + health_penalty
-    reward_components = {
-        'speed_reward': speed_reward,
-        'orientation_penalty': orientation_penalty,
-        'health_penalty': health_penalty
-    }
-    return total_reward, reward_components
-
-# ----------------------------------------------------------------- box 16
-
-
-def box16(observation):
-    speed_reward_temp = 0.1
-    health_penalty_temp = 0.01
-    orientation_reward_temp = 0.1
-    health_threshold = 0.8
-    z_position = observation[0]
-    speed = observation[22]
-    speed_reward = speed * np.exp(speed_reward_temp * speed)
-    is_unhealthy = 1 if z_position < 1.0 or z_position > 2.0 else 0
-    health_penalty = -np.exp(health_penalty_temp * is_unhealthy * (2.0 - z_position) if
-                             z_position < health_threshold else health_penalty_temp * is_unhealthy * 0.5)
-    x_orientation, y_orientation = observation[1], observation[2]
-    orientation_reward = (1 - x_orientation**2 - y_orientation**2) * np.exp(
-        orientation_reward_temp * (1 - x_orientation**2 - y_orientation**2))
-    total_reward = speed_reward + health_penalty + orientation_reward
-    reward_components = {
-        'speed_reward': speed_reward,
-        'health_penalty': health_penalty,
-        'orientation_reward': orientation_reward
-    }
-    return total_reward, reward_components
-
-# ----------------------------------------------------------------- box 17
-
-
-def box17(observation, joint_velocities, joint_forces):
-    goal_pos = observation[28]
-    palm_to_handle = np.linalg.norm(observation[35:38])
-    door_hinge_angle = observation[28]
-    completion_threshold = 1.35
-    dist_temp = 10.0
-    hinge_temp = 5.0
-    dist_cost = -np.exp(-palm_to_handle / dist_temp)
-    door_hinge_reward = np.exp((door_hinge_angle - completion_threshold) / hinge_temp) \
-        if door_hinge_angle < completion_threshold else 1.0
-    if door_hinge_angle >= completion_threshold:
-        completion_bonus = 100.0
-    else:
-        completion_bonus = 0.0
-    total_reward = dist_cost + door_hinge_reward + completion_bonus
-    return total_reward, {'dist_cost': dist_cost, 'door_hinge_reward':
-                          door_hinge_reward, 'completion_bonus': completion_bonus}
-
-# ----------------------------------------------------------------- box 18
-
-
-def box18(observation):
-    temp_position = 0.1
-    temp_door_open = 0.05
-    position_reward = observation[-2]
-    door_open_reward = observation[-1]
-    transformed_position_reward = np.exp(temp_position * position_reward) - 1
-    transformed_door_open_reward = np.exp(temp_door_open * door_open_reward) - 1
-    total_reward = transformed_position_reward + transformed_door_open_reward
-    reward_components = {
-        'position_reward': transformed_position_reward,
-        'door_open_reward': transformed_door_open_reward
-    }
-    return total_reward, reward_components
 
 # ----------------------------------------------------------------- appendix C (from the equations)
 
