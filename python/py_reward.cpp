@@ -14,43 +14,6 @@ namespace rv::py {
 
 namespace pyb = pybind11;
 
-Reward::Reward(std::shared_ptr<ProgramData> program, CompiledReward compiled, NonFiniteOptions nonfinite)
-    : program_(std::move(program)),
-      layout_(*program_->schema, *program_->result.checked),
-      nonfinite_(nonfinite) {
-  names_ = compiled.output_names();
-  for (std::size_t k = 1; k < names_.size(); ++k) keys_.emplace_back(names_[k]);
-  counts_.resize(names_.size());
-  out_.resize(names_.size());
-  compiled_ = std::make_shared<const CompiledReward>(std::move(compiled));
-}
-
-const std::vector<std::string>& Reward::output_names() const { return names_; }
-
-std::shared_ptr<const CompiledReward> Reward::get() const {
-  if (!compiled_) raise_closed_error("the reward was closed; compile the program again");
-  return compiled_;
-}
-
-pyb::dict Reward::components(const double* values, int64_t stride) const {
-  pyb::dict out;
-  for (std::size_t k = 0; k < keys_.size(); ++k) out[keys_[k]] = pyb::float_(values[(k + 1) * stride]);
-  return out;
-}
-
-pyb::tuple Reward::call(pyb::handle variables) {
-  std::shared_ptr<const CompiledReward> code = get();
-  layout_.fill_step(variables, slots_);
-  code->evaluate(slots_.data(), out_.data());
-  std::lock_guard<std::mutex> lock(counts_mutex_);
-  try {
-    apply_nonfinite_policy(out_, nonfinite_, counts_, names_);
-  } catch (const NonFiniteReward& e) {
-    raise_nonfinite_error(e.what());
-  }
-  return pyb::make_tuple(out_[0], components(out_.data(), 1));
-}
-
 namespace {
 
 using Doubles2 = double __attribute__((vector_size(16)));
@@ -87,6 +50,46 @@ bool any_nonfinite(const double* values, int64_t n) {
 }
 
 }  // namespace
+
+Reward::Reward(std::shared_ptr<ProgramData> program, CompiledReward compiled, NonFiniteOptions nonfinite)
+    : program_(std::move(program)),
+      layout_(*program_->schema, *program_->result.checked),
+      nonfinite_(nonfinite) {
+  names_ = compiled.output_names();
+  for (std::size_t k = 1; k < names_.size(); ++k) keys_.emplace_back(names_[k]);
+  counts_.resize(names_.size());
+  out_.resize(names_.size());
+  compiled_ = std::make_shared<const CompiledReward>(std::move(compiled));
+}
+
+const std::vector<std::string>& Reward::output_names() const { return names_; }
+
+std::shared_ptr<const CompiledReward> Reward::get() const {
+  if (!compiled_) raise_closed_error("the reward was closed; compile the program again");
+  return compiled_;
+}
+
+pyb::dict Reward::components(const double* values, int64_t stride) const {
+  pyb::dict out;
+  for (std::size_t k = 0; k < keys_.size(); ++k) out[keys_[k]] = pyb::float_(values[(k + 1) * stride]);
+  return out;
+}
+
+pyb::tuple Reward::call(pyb::handle variables) {
+  std::shared_ptr<const CompiledReward> code = get();
+  layout_.fill_step(variables, slots_);
+  code->evaluate(slots_.data(), out_.data());
+  if (any_nonfinite(out_.data(), static_cast<int64_t>(out_.size()))) {
+    std::lock_guard<std::mutex> lock(counts_mutex_);
+    try {
+      apply_nonfinite_policy(out_, nonfinite_, counts_, names_);
+    } catch (const NonFiniteReward& e) {
+      raise_nonfinite_error(e.what());
+    }
+  }
+  return pyb::make_tuple(out_[0], components(out_.data(), 1));
+}
+
 
 // The policy on each environment that has a non-finite output; the first
 // error (policy "error") is reported in `error` instead of thrown.
