@@ -16,6 +16,7 @@
 #include "evolution/run/config.h"
 #include "evolution/run/run_dir.h"
 #include "evolution/store/run_db.h"
+#include "evolution/store/run_summary.h"
 
 namespace rv::cli {
 
@@ -30,24 +31,14 @@ std::string fit(const std::optional<double>& f) { return f ? fmt::format("{:.4g}
 std::optional<Individual> best_of(RunDb& db) {
   std::optional<Individual> best;
   for (Individual& i : db.all()) {
-    if (i.status == Status::Rated && i.fitness && (!best || *i.fitness > *best->fitness)) best = std::move(i);
+    if (beats_best(i, best ? best->fitness : std::nullopt)) best = std::move(i);
   }
   return best;
 }
 
-struct CompileRates {
-  int proposals = 0, first_try = 0, after_repair = 0, duplicates = 0;
-};
-
 CompileRates compile_rates(const std::vector<Individual>& all) {
   CompileRates r;
-  for (const Individual& i : all) {
-    r.duplicates += i.duplicates;
-    if (!i.compiled_first_try) continue;
-    ++r.proposals;
-    r.first_try += *i.compiled_first_try;
-    r.after_repair += i.status != Status::Invalid;
-  }
+  for (const Individual& i : all) r.add(i);
   return r;
 }
 

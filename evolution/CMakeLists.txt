@@ -16,6 +16,7 @@ revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_prompts.cpp"
 add_library(rv_evolution STATIC
   store/sqlite.cpp
   store/run_db.cpp
+  store/run_summary.cpp
   run/config.cpp
   run/run_dir.cpp
   run/evolution_loop.cpp

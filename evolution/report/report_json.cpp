@@ -34,7 +34,7 @@ json generation_json(const GenerationReport& g) {
   for (const auto& [island, row] : g.islands) islands[std::to_string(island)] = row_json(row);
   return {{"generation", g.generation}, {"phase", g.phase}, {"overall", row_json(g.overall)},
           {"islands", islands}, {"trained", g.trained}, {"failed", g.failed}, {"invalid", g.invalid},
-          {"llm_proposals", g.llm_proposals}, {"first_try", g.first_try}, {"after_repair", g.after_repair}};
+          {"llm_proposals", g.rates.proposals}, {"first_try", g.rates.first_try}, {"after_repair", g.rates.after_repair}};
 }
 
 json individual_json(const ReportIndividual& r) {
@@ -64,8 +64,8 @@ json overview_json(const ReportOverview& o) {
           {"environment_steps", o.environment_steps}, {"wall_seconds", o.wall_seconds}, {"state", o.state},
           {"best", o.best ? json(*o.best) : json()}, {"best_fitness", opt(o.best_fitness)},
           {"best_raw_fitness", opt(o.best_raw_fitness)}, {"llm_calls", o.llm_calls}, {"llm_failed", o.llm_failed},
-          {"llm_tokens", o.llm_tokens}, {"llm_cost", o.llm_cost}, {"llm_proposals", o.llm_proposals},
-          {"first_try", o.first_try}, {"after_repair", o.after_repair}};
+          {"llm_tokens", o.llm_tokens}, {"llm_cost", o.llm_cost}, {"llm_proposals", o.rates.proposals},
+          {"first_try", o.rates.first_try}, {"after_repair", o.rates.after_repair}};
 }
 
 json ratings_json(const std::vector<RatingRound>& rounds) {

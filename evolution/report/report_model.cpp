@@ -144,11 +144,7 @@ GenerationReport generation_report(RunDb& db, int g, const std::vector<ReportInd
     gr.trained += r.ind.status == Status::Trained || r.ind.status == Status::Rated;
     gr.failed += r.ind.status == Status::Failed;
     gr.invalid += r.ind.status == Status::Invalid;
-    if (r.ind.compiled_first_try) {
-      ++gr.llm_proposals;
-      gr.first_try += *r.ind.compiled_first_try;
-      gr.after_repair += r.ind.status != Status::Invalid;
-    }
+    gr.rates.add(r.ind);
   }
   gr.overall = summarise(g, members, before ? &before->overall : nullptr);
   std::set<int> islands;
@@ -210,19 +206,14 @@ ReportOverview overview(const std::string& run_dir, RunDb& db, const RunConfig& 
     o.failed += i.ind.status == Status::Failed;
     o.invalid += i.ind.status == Status::Invalid;
     o.wall_seconds += i.wall_seconds;
-    bool better = !o.best_fitness || (i.ind.fitness && *i.ind.fitness > *o.best_fitness);
-    if (i.ind.status == Status::Rated && i.ind.fitness && better) {
+    if (beats_best(i.ind, o.best_fitness)) {
       o.best = i.ind.id;
       o.best_fitness = i.ind.fitness;
       o.best_raw_fitness = i.ind.raw_fitness;
     }
   }
   o.state = run_state(run_dir, db, c, o.best_fitness);
-  for (const GenerationReport& g : r.generations) {
-    o.llm_proposals += g.llm_proposals;
-    o.first_try += g.first_try;
-    o.after_repair += g.after_repair;
-  }
+  for (const GenerationReport& g : r.generations) o.rates += g.rates;
   LlmUsage u = total_usage(db.llm_usage());
   o.llm_calls = u.calls;
   o.llm_failed = u.failed;

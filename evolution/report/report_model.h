@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "evolution/store/individual.h"
+#include "evolution/store/run_summary.h"
 
 namespace rv::evo {
 
@@ -78,7 +79,7 @@ struct GenerationReport {
   FitnessRow overall;
   std::map<int, FitnessRow> islands;
   int trained = 0, failed = 0, invalid = 0;
-  int llm_proposals = 0, first_try = 0, after_repair = 0;  // compile rates (LLM operator)
+  CompileRates rates;  // the LLM operator's, of this generation's individuals
 };
 
 // The ratings after each closed feedback round (human or simulated runs).
@@ -101,7 +102,7 @@ struct ReportOverview {
   std::optional<double> best_fitness, best_raw_fitness;
   int64_t llm_calls = 0, llm_failed = 0, llm_tokens = 0;
   double llm_cost = 0;
-  int llm_proposals = 0, first_try = 0, after_repair = 0;
+  CompileRates rates;  // over every generation
 };
 
 struct RunReport {

@@ -332,15 +332,15 @@ TEST_CASE("report model: compile rates, invalid and failed individuals per gener
   RunReport r = read_report(dir);
   REQUIRE(r.generations.size() == 1);
   const GenerationReport& g = r.generations[0];
-  CHECK(g.llm_proposals == 4);
-  CHECK(g.first_try == 2);
-  CHECK(g.after_repair == 3);
+  CHECK(g.rates.proposals == 4);
+  CHECK(g.rates.first_try == 2);
+  CHECK(g.rates.after_repair == 3);
   CHECK(g.invalid == 1);
   CHECK(g.failed == 1);
   CHECK(g.trained == 2);
   CHECK(*g.overall.best == 0.7);
   CHECK(*g.overall.mean == doctest::Approx(0.6));
-  CHECK(r.overview.llm_proposals == 4);
+  CHECK(r.overview.rates.proposals == 4);
   CHECK(*r.overview.best == 2);
   CHECK(r.individuals[2].diffs.empty());
 }
