@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "compiler/support/random.h"
 #include "envs/baseline_policy.h"
-#include "envs/core/rng.h"
 #include "envs/core/trajectory.h"
 #include "envs/mujoco/mujoco_env.h"
 #include "envs/registry.h"

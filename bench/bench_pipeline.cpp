@@ -24,12 +24,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "compiler/frontend.h"
 #include "compiler/generate/random_program.h"
+#include "compiler/support/random.h"
 #include "compiler/syntax/printer.h"
 #include "envs/schemas.h"
 #include "runtime/jit/codegen.h"
@@ -126,16 +126,16 @@ void print_totals(Totals& t) {
   }
 }
 
-Inputs random_inputs(uint32_t slots, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> value(-2.0, 2.0);
+Inputs random_inputs(uint32_t slots, rv::Rng& rng) {
+  auto value = [&rng]() { return rng.uniform(-2.0, 2.0); };
   Inputs in(256, std::vector<double>(slots));
   for (std::vector<double>& row : in) {
-    for (double& x : row) x = value(rng);
+    for (double& x : row) x = value();
   }
   return in;
 }
 
-void generated(int per_schema, std::mt19937_64& rng) {
+void generated(int per_schema, rv::Rng& rng) {
   Totals t;
   std::printf("## Generated programs\n\nMore than 15%% apart:\n\n"
               "| program | short ns | whole ns | short / whole |\n|---|---|---|---|\n");
@@ -154,7 +154,7 @@ void generated(int per_schema, std::mt19937_64& rng) {
   print_totals(t);
 }
 
-void paper(const std::string& dir, std::mt19937_64& rng) {
+void paper(const std::string& dir, rv::Rng& rng) {
   Totals t;
   std::printf("\n## The paper's programs (%s)\n\nMore than 15%% apart:\n\n"
               "| program | short ns | whole ns | short / whole |\n|---|---|---|---|\n", dir.c_str());
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_pipeline: no folder %s (run from the repository root, or pass it)\n", examples.c_str());
     return 2;
   }
-  std::mt19937_64 rng(7);
+  rv::Rng rng(7);
   generated(per_schema, rng);
   paper(examples, rng);
   return 0;

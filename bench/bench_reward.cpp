@@ -14,7 +14,6 @@
 #include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 
 #include "bench/handwritten_batch.h"

@@ -42,13 +42,13 @@ double median_rate(int reps, int n, F&& f) {
   return rates[rates.size() / 2];
 }
 
-std::vector<float> random_vector(rv::rl::Rng& rng, std::size_t n) {
+std::vector<float> random_vector(rv::Rng& rng, std::size_t n) {
   std::vector<float> v(n);
   for (float& x : v) x = static_cast<float>(rng.normal());
   return v;
 }
 
-double sac_updates_per_second(rv::rl::Rng& rng) {
+double sac_updates_per_second(rv::Rng& rng) {
   rv::rl::SacConfig c;
   c.buffer_size = 20000;
   rv::rl::Sac sac(376, std::vector<double>(17, -0.4), std::vector<double>(17, 0.4), c, 1);
@@ -62,7 +62,7 @@ double sac_updates_per_second(rv::rl::Rng& rng) {
   return median_rate(5, 20, [&] { sac.train(rng); });
 }
 
-double dqn_updates_per_second(rv::rl::Rng& rng) {
+double dqn_updates_per_second(rv::Rng& rng) {
   rv::rl::DqnConfig c;
   c.train_every = 1;
   c.learning_starts = 0;
@@ -77,7 +77,7 @@ double dqn_updates_per_second(rv::rl::Rng& rng) {
 
 // Microseconds to act on one humanoid observation: Eigen (what the trainer
 // does) and the same actor's forward pass through LibTorch.
-std::pair<double, double> acting_us(rv::rl::Rng& rng) {
+std::pair<double, double> acting_us(rv::Rng& rng) {
   rv::rl::SacConfig c;
   c.buffer_size = 10;
   c.learning_starts = 0;
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     }
   }
   rv::rl::set_torch_threads(1);
-  rv::rl::Rng rng(7);
+  rv::Rng rng(7);
   double blas = rv::rl::measure_matmul_gflops();
   double sac = sac_updates_per_second(rng), dqn = dqn_updates_per_second(rng);
   auto [eigen_us, torch_us] = acting_us(rng);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 
 namespace rv::envs {
 

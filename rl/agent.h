@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/support/random.h"
 #include "envs/core/env.h"
 #include "rl/dqn.h"
-#include "rl/rng.h"
 #include "rl/sac.h"
 
 namespace rv::rl {

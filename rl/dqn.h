@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "rl/rng.h"
+#include "compiler/support/random.h"
 
 namespace rv::rl {
 

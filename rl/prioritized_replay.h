@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "compiler/support/random.h"
 #include "rl/replay_buffer.h"
-#include "rl/rng.h"
 #include "rl/sum_tree.h"
 
 namespace rv::rl {

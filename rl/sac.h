@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "rl/rng.h"
+#include "compiler/support/random.h"
 
 namespace rv::rl {
 

@@ -1,8 +1,8 @@
 #include "compiler/generate/random_program.h"
 
 #include <algorithm>
-#include <random>
 
+#include "compiler/support/random.h"
 #include "compiler/support/text.h"
 
 namespace rv {
@@ -92,13 +92,13 @@ class Generator {
 
  private:
   const Schema& schema_;
-  std::mt19937_64 rng_;
+  Rng rng_;
   GeneratorOptions opt_;
   std::vector<Var> scope_;
   int counter_ = 0;
 
-  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
-  bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+  int pick(int lo, int hi) { return static_cast<int>(rng_.between(lo, hi)); }
+  bool chance(double p) { return rng_.chance(p); }
   template <class T, std::size_t N>
   const T& one_of(const T (&items)[N]) { return items[static_cast<std::size_t>(pick(0, N - 1))]; }
   // A function name from `allowed`, or from `all` when `allowed` is empty
@@ -120,7 +120,7 @@ class Generator {
     std::vector<const SchemaVariable*> all;
     for (const SchemaVariable& v : schema_.variables) all.push_back(&v);
     for (const SchemaVariable& v : schema_.slices) all.push_back(&v);
-    std::shuffle(all.begin(), all.end(), rng_);
+    rng_.shuffle(all);
     int n = pick(1, std::min<int>(opt_.max_inputs, static_cast<int>(all.size())));
     for (int k = 0; k < n; ++k) {
       const SchemaVariable& v = *all[static_cast<std::size_t>(k)];
@@ -226,7 +226,7 @@ class Generator {
     }
     if (r < 7) return int_leaf();
     if (chance(0.5)) return float_lit(one_of(kFloats));
-    return float_lit(std::round(std::uniform_real_distribution<double>(-20, 20)(rng_) * 1000) / 1000);
+    return float_lit(std::round(rng_.uniform(-20, 20) * 1000) / 1000);
   }
 
   ExprPtr gen_float(int depth) {

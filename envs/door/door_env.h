@@ -6,7 +6,7 @@
 // (hinge angle >= 1.35 rad) ends the episode early.
 #pragma once
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 #include "envs/mujoco/mujoco_env.h"
 
 namespace rv::envs {

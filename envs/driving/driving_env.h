@@ -9,8 +9,8 @@
 #include <array>
 #include <memory>
 
+#include "compiler/support/random.h"
 #include "envs/core/env.h"
-#include "envs/core/rng.h"
 #include "envs/driving/traffic.h"
 
 namespace rv::envs::driving {

@@ -75,7 +75,7 @@ void RouteDriver::choose_branch(const RoadMap& map) {
     ahead.push_back(i);
   }
   if (ahead.empty()) return;
-  for (std::size_t k = ahead.size(); k > 1; --k) std::swap(ahead[k - 1], ahead[rng_.below(k)]);
+  rng_.shuffle(ahead);
   bool straight_on = end_continues(map);
   for (int i : ahead) {
     bool at_end = std::fabs(branches[i].s - end) < 1e-6;

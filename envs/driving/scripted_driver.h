@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 #include "envs/driving/road_map.h"
 
 namespace rv::envs::driving {

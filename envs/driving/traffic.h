@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 #include "envs/driving/road_map.h"
 
 namespace rv::envs::driving {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 
 namespace rv::envs {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 #include "envs/task/task_file.h"
 
 namespace rv::envs {

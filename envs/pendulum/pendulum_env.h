@@ -5,7 +5,7 @@
 // continuous task for tests, demos and the quick evolution preset.
 #pragma once
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 #include "envs/mujoco/mujoco_env.h"
 
 namespace rv::envs {

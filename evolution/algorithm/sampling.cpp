@@ -6,21 +6,12 @@
 
 namespace rv::evo {
 
-namespace {
-
-uint64_t mix(uint64_t h, uint64_t v) {
-  Rng r(h ^ (v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2)));
-  return r.next();
-}
-
-}  // namespace
-
 Rng stream(uint64_t run_seed, int generation, int slot, int attempt, Purpose purpose) {
-  uint64_t h = mix(0x7265766f6c766563ULL, run_seed);
-  h = mix(h, static_cast<uint64_t>(generation));
-  h = mix(h, static_cast<uint64_t>(slot));
-  h = mix(h, static_cast<uint64_t>(attempt));
-  h = mix(h, static_cast<uint64_t>(purpose));
+  uint64_t h = Rng::derive(0x7265766f6c766563ULL, run_seed);
+  h = Rng::derive(h, static_cast<uint64_t>(generation));
+  h = Rng::derive(h, static_cast<uint64_t>(slot));
+  h = Rng::derive(h, static_cast<uint64_t>(attempt));
+  h = Rng::derive(h, static_cast<uint64_t>(purpose));
   return Rng(h);
 }
 

@@ -17,11 +17,10 @@
 #include <span>
 #include <vector>
 
-#include "envs/core/rng.h"
+#include "compiler/support/random.h"
 
 namespace rv::evo {
 
-using Rng = envs::Rng;
 
 enum class Purpose : uint64_t { Plan = 1, Operator = 2, Init = 3, Feedback = 4, TrainSeed = 5 };
 

@@ -46,11 +46,6 @@ std::vector<Site> sites(Program& p) {
   return out;
 }
 
-double normal(Rng& rng) {
-  double u = rng.uniform(1e-12, 1.0), v = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u)) * std::cos(2 * M_PI * v);
-}
-
 // Three significant digits: constants an LLM or a person would write.
 double round3(double v) { return std::stod(fmt::format("{:.3g}", v)); }
 
@@ -86,7 +81,7 @@ std::optional<MutationDone> perturb_constant(Program& p, const Site& site, Rng& 
   if (refs.empty()) return std::nullopt;
   ConstantRef r = refs[rng.below(refs.size())];
   double old = r.lit->value;
-  double v = old == 0 ? round3(0.1 * std::exp(sigma * normal(rng))) : round3(old * std::exp(sigma * normal(rng)));
+  double v = old == 0 ? round3(0.1 * std::exp(sigma * rng.normal())) : round3(old * std::exp(sigma * rng.normal()));
   if (v == old || !std::isfinite(v)) return std::nullopt;
   r.lit->value = v;
   r.lit->text = format_double(v);
@@ -193,7 +188,7 @@ std::optional<MutationDone> drop_term(Program& p, const Site& site, Rng& rng) {
 
 std::optional<MutationDone> rescale(const Site& site, Rng& rng) {
   const double factors[] = {0.25, 0.5, 2.0, 4.0};
-  double f = round3(factors[rng.below(4)] * std::exp(0.1 * normal(rng)));
+  double f = round3(factors[rng.below(4)] * std::exp(0.1 * rng.normal()));
   *site.value = tree::binary(BinaryOp::Mul, tree::number(f), std::move(*site.value));
   return MutationDone{"rescale", fmt::format("{}: times {}", site.component, format_double(f))};
 }

@@ -103,7 +103,9 @@ TEST_CASE("reset: qpos0 plus U(-0.01, 0.01) on all 24, qvel U(-0.01, 0.01)") {
     env.reset(seed);
     for (int i = 0; i < 24; ++i) {
       double dq = env.data().qpos[i] - m.qpos0[i];
-      CHECK(std::fabs(dq) <= 0.01);
+      // qpos[3..6] is the root's quaternion, which mj_forward renormalises
+      // after the noise: its components may move a little further.
+      CHECK(std::fabs(dq) <= (i >= 3 && i < 7 ? 0.0105 : 0.01));
       spread = std::max(spread, std::fabs(dq));
     }
     for (int i = 0; i < 23; ++i) CHECK(std::fabs(env.data().qvel[i]) <= 0.01);

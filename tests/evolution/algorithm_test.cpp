@@ -11,6 +11,7 @@
 #include "support.h"
 
 using namespace rv::evo;
+using rv::Rng;
 
 TEST_CASE("sampling: softmax over normalised scores, documented ratio, deterministic streams") {
   std::vector<double> w = softmax_weights(std::vector<double>{0.2, 0.6, 1.0}, 0.5);

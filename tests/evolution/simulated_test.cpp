@@ -4,6 +4,7 @@
 // those remarks reaching the LLM and changing the next program's component.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -16,6 +17,7 @@
 #include "support.h"
 
 using namespace rv::evo;
+using rv::Rng;
 using namespace rv::evo::test;
 using nlohmann::json;
 
@@ -117,11 +119,20 @@ TEST_CASE("simulated judges: the remarks about an aspect follow that aspect's me
   };
   CHECK(score("smooth", "smooth steering") > score("lane", "smooth steering"));
   CHECK(score("lane", "lane keeping") > score("smooth", "lane keeping"));
-  auto share = satisfactory_share(db);  // over 40-odd judgements each
-  CHECK(share[id["smooth"]]["smooth steering"] > share[id["lane"]]["smooth steering"] + 0.15);
-  CHECK(share[id["lane"]]["lane keeping"] > share[id["smooth"]]["lane keeping"] + 0.15);
+  // Each aspect is ticked with probability logistic((score - 0.5) / aspect_noise)
+  // of its measured score; over 40-odd judgements the share stays within
+  // three standard deviations of that probability, whatever the trainings measured.
+  auto share = satisfactory_share(db);
+  for (const char* who : {"smooth", "lane"}) {
+    for (const char* aspect : {"smooth steering", "lane keeping"}) {
+      double p = 1.0 / (1.0 + std::exp(-(score(who, aspect) - 0.5) / c.feedback.aspect_noise));
+      INFO(who, " ", aspect, " measured ", score(who, aspect));
+      CHECK(std::abs(share[id[who]][aspect] - p) < 3 * std::sqrt(p * (1 - p) / 40) + 0.05);
+    }
+  }
   std::string smooth_feedback = db.find(id["smooth"])->feedback;
-  CHECK(smooth_feedback.find("Satisfactory: smooth steering") != std::string::npos);
+  std::string satisfactory = smooth_feedback.substr(smooth_feedback.find("Satisfactory:"));
+  CHECK(satisfactory.substr(0, satisfactory.find('\n')).find("smooth steering") != std::string::npos);
 }
 
 TEST_CASE("simulated judges: their remarks reach the LLM and change the next program's component") {

@@ -20,7 +20,6 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,6 +27,7 @@
 #include "compiler/export/python_export.h"
 #include "compiler/frontend.h"
 #include "compiler/generate/random_program.h"
+#include "compiler/support/random.h"
 #include "compiler/syntax/printer.h"
 #include "envs/schemas.h"
 #include "runtime/jit/compiled_reward.h"
@@ -39,17 +39,17 @@ namespace fs = std::filesystem;
 
 // A value for one slot: often an awkward one (zeros, subnormals, huge,
 // inf, NaN, halves, values near int64's ends), else a plain or integral one.
-double random_value(std::mt19937_64& rng) {
+double random_value(rv::Rng& rng) {
   static const double awkward[] = {0.0, -0.0, 5e-324, -5e-324, 1e-310, 2.2250738585072014e-308,
                                    1.7976931348623157e308, -1.7976931348623157e308, 1e308, -1e300,
                                    INFINITY, -INFINITY, NAN, 1.0, -1.0, 0.5, -0.5, 2.5, -2.5, 709.8,
                                    -745.2, 9.223372036854775807e18, -9.3e18, 3.0, 0.1, 1e-9};
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  switch (rng() % 10) {
-    case 0: case 1: case 2: return awkward[rng() % std::size(awkward)];
-    case 3: case 4: case 5: return unit(rng) * 10.0;
-    case 6: case 7: return std::round(unit(rng) * 20.0);
-    default: return unit(rng) * std::pow(10.0, static_cast<double>(rng() % 600) - 300.0);
+  auto unit = [&rng]() { return rng.uniform(-1.0, 1.0); };
+  switch (rng.below(10)) {
+    case 0: case 1: case 2: return awkward[rng.below(std::size(awkward))];
+    case 3: case 4: case 5: return unit() * 10.0;
+    case 6: case 7: return std::round(unit() * 20.0);
+    default: return unit() * std::pow(10.0, static_cast<double>(rng.below(600)) - 300.0);
   }
 }
 
@@ -102,7 +102,7 @@ json program_entry(const std::string& origin, const rv::FrontendResult& r,
   return entry;
 }
 
-std::vector<std::vector<double>> random_inputs(uint32_t slots, int count, std::mt19937_64& rng) {
+std::vector<std::vector<double>> random_inputs(uint32_t slots, int count, rv::Rng& rng) {
   std::vector<std::vector<double>> all(count, std::vector<double>(slots));
   for (auto& s : all) {
     for (double& x : s) x = random_value(rng);
@@ -112,7 +112,7 @@ std::vector<std::vector<double>> random_inputs(uint32_t slots, int count, std::m
 
 // The .rv files under envs/ and examples/ that check (with the built-in
 // schemas, or a task folder's own schema.toml beside them).
-void shipped_programs(const fs::path& root, json& out, std::mt19937_64& rng, int inputs) {
+void shipped_programs(const fs::path& root, json& out, rv::Rng& rng, int inputs) {
   std::vector<fs::path> files;
   for (const char* dir : {"envs", "examples"}) {
     for (const auto& f : fs::recursive_directory_iterator(root / dir)) {
@@ -145,7 +145,7 @@ void shipped_programs(const fs::path& root, json& out, std::mt19937_64& rng, int
   std::cerr << "export corpus: " << files.size() - skipped << " shipped programs, " << skipped << " skipped\n";
 }
 
-void random_programs(int count, json& out, std::mt19937_64& rng, int inputs) {
+void random_programs(int count, json& out, rv::Rng& rng, int inputs) {
   const std::vector<rv::Schema>& schemas = rv::envs::builtin_schemas().all();
   for (int k = 0; k < count; ++k) {
     const rv::Schema& schema = schemas[k % schemas.size()];
@@ -235,7 +235,7 @@ std::vector<std::string> extra_programs() {
   return texts;
 }
 
-void extra_cases(json& out, std::mt19937_64& rng, int inputs) {
+void extra_cases(json& out, rv::Rng& rng, int inputs) {
   rv::Diagnostics diags;
   std::optional<rv::Schema> schema = rv::parse_schema(rv::SourceFile("extras.toml", kExtraSchema), diags);
   if (!schema) throw std::runtime_error("the extras schema does not parse");
@@ -252,13 +252,13 @@ void extra_cases(json& out, std::mt19937_64& rng, int inputs) {
 
 // One program per library function over `speed` (and `min_pos`), with
 // inputs spread over many decades of both signs, and the awkward values.
-void probe_programs(json& out, std::mt19937_64& rng) {
+void probe_programs(json& out, rv::Rng& rng) {
   const char* calls[] = {"exp(x)", "expm1(x)", "log(x)", "log1p(x)", "log2(x)", "log10(x)", "sqrt(x)",
                          "tanh(x)", "sigmoid(x)", "softplus(x)", "sin(x)", "cos(x)", "tan(x)", "asin(x)",
                          "acos(x)", "atan(x)", "sinh(x)", "cosh(x)", "floor(x)", "ceil(x)", "round(x)",
                          "pow(x, y)", "x ** y", "atan2(x, y)", "hypot(x, y)", "x % y", "x // y", "x / y"};
   const rv::Schema* driving = rv::envs::builtin_schemas().find("driving");
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto u = [&rng]() { return rng.uniform(-1.0, 1.0); };
   for (const char* call : calls) {
     std::string text = std::string("reward probe for driving(speed: float, min_pos: float) {\n") +
                        "    let x = speed\n    let y = min_pos\n    component c = " + call + "\n}\n";
@@ -269,9 +269,9 @@ void probe_programs(json& out, std::mt19937_64& rng) {
     std::vector<std::vector<double>> inputs;
     for (int k = 0; k < 3000; ++k) {
       std::vector<double> slots(driving->slot_count, 0.0);
-      double scale = std::pow(10.0, u(rng) * (k % 3 == 0 ? 300.0 : 3.0));
-      slots[r.checked->inputs[0].slot] = k % 7 == 0 ? random_value(rng) : u(rng) * scale;
-      slots[r.checked->inputs[1].slot] = k % 5 == 0 ? random_value(rng) : u(rng) * 10.0;
+      double scale = std::pow(10.0, u() * (k % 3 == 0 ? 300.0 : 3.0));
+      slots[r.checked->inputs[0].slot] = k % 7 == 0 ? random_value(rng) : u() * scale;
+      slots[r.checked->inputs[1].slot] = k % 5 == 0 ? random_value(rng) : u() * 10.0;
       inputs.push_back(slots);
     }
     json entry = program_entry(std::string("probe ") + call, r, inputs);
@@ -289,13 +289,13 @@ int main(int argc, char** argv) {
   }
   int count = argc > 3 ? std::atoi(argv[3]) : 1000;
   int inputs = argc > 4 ? std::atoi(argv[4]) : 8;
-  std::mt19937_64 rng(20261217);
+  rv::Rng rng(20261217);
   json programs = json::array();
   try {
     shipped_programs(argv[1], programs, rng, inputs);
     random_programs(count, programs, rng, inputs);
     extra_cases(programs, rng, inputs);
-    std::mt19937_64 probe_rng(7);  // the probes' inputs do not depend on the other programs
+    rv::Rng probe_rng(7);  // the probes' inputs do not depend on the other programs
     probe_programs(programs, probe_rng);
   } catch (const std::exception& e) {
     std::cerr << "export corpus: " << e.what() << "\n";

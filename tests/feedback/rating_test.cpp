@@ -3,13 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
+#include "compiler/support/random.h"
 #include "evolution/feedback/bradley_terry.h"
 #include "evolution/feedback/elo.h"
 
 using namespace rv::evo;
+using rv::Rng;
 
 namespace {
 constexpr Outcome L = Outcome::LeftWins, R = Outcome::RightWins, T = Outcome::Tie;
@@ -76,8 +77,8 @@ TEST_CASE("bradley-terry: a tie counts as half a win for each side") {
 TEST_CASE("bradley-terry: order does not matter") {
   std::vector<Match> m{{1, 2, L}, {2, 3, L}, {3, 1, R}, {1, 4, T}, {4, 2, L}, {3, 4, R}, {2, 1, L}};
   auto a = bradley_terry(m);
-  std::mt19937 rng(3);
-  std::shuffle(m.begin(), m.end(), rng);
+  rv::Rng rng(3);
+  rng.shuffle(m);
   auto b = bradley_terry(m);
   for (int id : {1, 2, 3, 4}) CHECK(a[id].rating == doctest::Approx(b[id].rating).epsilon(1e-9));
 }

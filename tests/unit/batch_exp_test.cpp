@@ -6,11 +6,11 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "compiler/frontend.h"
+#include "compiler/support/random.h"
 #include "envs/schemas.h"
 #include "runtime/jit/batch_exp.h"
 #include "runtime/jit/compiled_reward.h"
@@ -31,14 +31,12 @@ std::vector<double> exp_inputs(int random_count) {
                             -708.3964185322641, -708.4, -745.1332191019411, -745.2, -746.0, -1e300,
                             -inf, std::numeric_limits<double>::quiet_NaN(), -std::nan("")};
   for (int k = -1100; k <= 1100; ++k) xs.push_back(k * 0.6931471805599453);  // near k ln 2
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> whole(-746.0, 710.0), subnormal(-745.2, -708.3),
-      top(700.0, 709.8), small(-1e-3, 1e-3);
+  rv::Rng rng(11);
   for (int i = 0; i < random_count; ++i) {
-    xs.push_back(whole(rng));
-    if (i % 8 == 0) xs.push_back(subnormal(rng));
-    if (i % 8 == 1) xs.push_back(top(rng));
-    if (i % 8 == 2) xs.push_back(small(rng));
+    xs.push_back(rng.uniform(-746.0, 710.0));
+    if (i % 8 == 0) xs.push_back(rng.uniform(-745.2, -708.3));
+    if (i % 8 == 1) xs.push_back(rng.uniform(700.0, 709.8));
+    if (i % 8 == 2) xs.push_back(rng.uniform(-1e-3, 1e-3));
   }
   return xs;
 }
@@ -104,7 +102,7 @@ TEST_CASE("the batch entry's exp is inline; without inline_exp it is libmvec's")
 // Evaluates `n` random environments as one batch, then every `every`-th
 // of them alone (N = 1, the scalar loop), and requires the same bits.
 void require_place_independent(const CompiledReward& jit, const Schema& schema, int n, int every,
-                               std::mt19937_64& rng, const std::string& what) {
+                               rv::Rng& rng, const std::string& what) {
   std::vector<std::vector<double>> envs;
   for (int i = 0; i < n; ++i) envs.push_back(random_slots(schema, rng));
   const std::size_t outs = jit.output_count();
@@ -126,7 +124,7 @@ TEST_CASE("a batched environment's result does not depend on N or on its place")
   FrontendResult r = check(read_file(std::string(REVOLVEC_SOURCE_DIR) +
                                      "/examples/paper/box13_revolve_driving.rv"));
   REQUIRE(r.ok());
-  std::mt19937_64 rng(5);
+  rv::Rng rng(5);
   require_place_independent(compile_reward(*r.checked), *envs::builtin_schemas().find("driving"), 1024, 7,
                             rng, "box 13");
 }
@@ -142,7 +140,7 @@ TEST_CASE("on random programs without libmvec calls, batched outputs do not depe
   GeneratorOptions generator;
   generator.unary_math = {"exp", "exp", "sigmoid", "abs"};  // exp drawn half the time
   generator.binary_math = {"hypot", "min", "max"};
-  std::mt19937_64 rng(23);
+  rv::Rng rng(23);
   int checked_programs = 0, with_exp = 0, skipped = 0;
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (uint64_t seed = 3000; seed < 3060; ++seed) {

@@ -14,12 +14,13 @@
 
 #include <cstdlib>
 
+#include "compiler/support/random.h"
 #include "compiler/syntax/printer.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
 #include "runtime/jit/compiled_reward.h"
-#include "tests/unit/test_support.h"
 #include "tests/unit/runtime_test_support.h"
+#include "tests/unit/test_support.h"
 
 namespace rv::test {
 namespace {
@@ -55,7 +56,7 @@ TEST_CASE("the generator produces programs that check, geometry, matrices and ma
   CHECK(drawn["strided slice"] > 0);
 }
 
-void compare_engines(const Schema& schema, uint64_t seed, std::mt19937_64& rng) {
+void compare_engines(const Schema& schema, uint64_t seed, rv::Rng& rng) {
   FrontendResult r = check_generated(schema, seed);
   REQUIRE(r.ok());
   const checked::Program& p = *r.checked;
@@ -78,7 +79,7 @@ void compare_engines(const Schema& schema, uint64_t seed, std::mt19937_64& rng) 
 }
 
 TEST_CASE("JIT (O0 and O2) and interpreter agree bit for bit on random programs") {
-  std::mt19937_64 rng(42);
+  rv::Rng rng(42);
   int n = program_count();
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (int seed = 0; seed < n; ++seed) compare_engines(schema, static_cast<uint64_t>(seed), rng);
@@ -86,7 +87,7 @@ TEST_CASE("JIT (O0 and O2) and interpreter agree bit for bit on random programs"
 }
 
 TEST_CASE("the batched path with scalar libm agrees with the step path bit for bit") {
-  std::mt19937_64 rng(7);
+  rv::Rng rng(7);
   const int n = 37, stride = 40;
   for (const Schema& schema : envs::builtin_schemas().all()) {
     for (uint64_t seed = 1000; seed < 1000 + 80; ++seed) {
@@ -128,8 +129,8 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
                         {"atan2(speed, 0.7)", false, true}, {"atan2(-1.5, speed)", false, true},
                         {"expm1(speed)", false, true},    {"log1p(speed)", true, true},
                         {"log2(speed)", true, true},      {"log10(speed)", true, true}};
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-700.0, 700.0);
+  rv::Rng rng(3);
+  auto u = [&rng]() { return rng.uniform(-700.0, 700.0); };
   const int n = 1024;
   for (const Case& c : cases) {
     std::string text = std::string("reward r for driving(speed: float) {\n    component c = ") + c.call + "\n}\n";
@@ -139,7 +140,7 @@ TEST_CASE("vector math in the batched path stays within 4 ulp of scalar libm") {
     std::vector<std::vector<double>> envs;
     for (int i = 0; i < n; ++i) {
       std::vector<double> slots(19, 0.0);
-      double x = u(rng);
+      double x = u();
       slots[6] = c.positive ? std::fabs(x) * std::pow(10.0, x / 20.0) : x / 10.0;
       envs.push_back(slots);
     }

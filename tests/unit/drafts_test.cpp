@@ -14,12 +14,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <random>
 #include <regex>
 #include <set>
 #include <sstream>
 
 #include "compiler/frontend.h"
+#include "compiler/support/random.h"
 #include "envs/schemas.h"
 #include "runtime/interp/interpreter.h"
 
@@ -69,14 +69,14 @@ std::vector<Mistake> mistakes_of(const std::vector<std::string>& lines) {
 
 // The total of `p` on random variable values (bools 0 or 1).
 std::vector<double> totals(const checked::Program& p, const Schema& schema) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  rv::Rng rng(3);
+  auto u = [&rng]() { return rng.uniform(-2.0, 2.0); };
   Interpreter interp(p);
   std::vector<double> out, slots(p.slot_count), values(interp.output_count());
   for (int k = 0; k < 200; ++k) {
-    for (double& x : slots) x = u(rng);
+    for (double& x : slots) x = u();
     for (const SchemaVariable& v : schema.variables) {
-      if (!v.type.is_numeric()) slots[v.slot] = u(rng) > 0 ? 1.0 : 0.0;
+      if (!v.type.is_numeric()) slots[v.slot] = u() > 0 ? 1.0 : 0.0;
     }
     interp.evaluate(slots, values);
     out.push_back(values[0]);

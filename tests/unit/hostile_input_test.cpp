@@ -4,8 +4,8 @@
 // libFuzzer target in fuzz/ does this without end).
 #include <doctest/doctest.h>
 
-#include <random>
 
+#include "compiler/support/random.h"
 #include "tests/unit/test_support.h"
 
 namespace rv::test {
@@ -63,7 +63,7 @@ TEST_CASE("a program near the size limit with thousands of statements checks") {
 }
 
 TEST_CASE("random bytes and token soups never crash the front end") {
-  std::mt19937 rng(7);
+  rv::Rng rng(7);
   const std::vector<std::string> tokens = {
       "reward", "r", "for", "driving", "(", ")", "{", "}", "speed", ":", "float", "float[4]",
       "let", "component", "total", "=", "if", "then", "elif", "else", "and", "or", "not",
@@ -73,12 +73,12 @@ TEST_CASE("random bytes and token soups never crash the front end") {
   for (int i = 0; i < 3000; ++i) {
     std::string text;
     if (i % 3 == 0) {
-      std::size_t n = rng() % 200;
-      for (std::size_t k = 0; k < n; ++k) text += static_cast<char>(rng() % 256);
+      std::size_t n = rng.below(200);
+      for (std::size_t k = 0; k < n; ++k) text += static_cast<char>(rng.below(256));
     } else {
       text = i % 3 == 1 ? "reward r for driving(speed: float, collision: bool, action_list: float[4]) {\n" : "";
-      std::size_t n = rng() % 60;
-      for (std::size_t k = 0; k < n; ++k) text += tokens[rng() % tokens.size()] + " ";
+      std::size_t n = rng.below(60);
+      for (std::size_t k = 0; k < n; ++k) text += tokens[rng.below(tokens.size())] + " ";
       if (i % 3 == 1) text += "\n}\n";
     }
     FrontendResult r = check(text);

@@ -3,9 +3,9 @@
 // trees; and the parentheses it chooses on hand-picked cases.
 #include <doctest/doctest.h>
 
-#include <random>
 
 #include "compiler/parse/parse.h"
+#include "compiler/support/random.h"
 #include "compiler/syntax/printer.h"
 #include "compiler/syntax/program_key.h"
 #include "tests/unit/test_support.h"
@@ -80,37 +80,37 @@ class RandomExpr {
 
   ExprPtr make(int depth) {
     auto e = std::make_unique<Expr>();
-    int pick = depth <= 0 ? pick_leaf() : static_cast<int>(rng_() % 12);
+    int pick = depth <= 0 ? pick_leaf() : static_cast<int>(rng_.below(12));
     switch (pick) {
       case 0: e->node = number(); break;
-      case 1: e->node = BoolLit{rng_() % 2 == 0}; break;
-      case 2: e->node = Name{names_[rng_() % names_.size()]}; break;
-      case 3: e->node = Unary{static_cast<UnaryOp>(rng_() % 3), make(depth - 1)}; break;
-      case 4: e->node = Binary{static_cast<BinaryOp>(rng_() % 9), make(depth - 1), make(depth - 1)}; break;
+      case 1: e->node = BoolLit{rng_.below(2) == 0}; break;
+      case 2: e->node = Name{names_[rng_.below(names_.size())]}; break;
+      case 3: e->node = Unary{static_cast<UnaryOp>(rng_.below(3)), make(depth - 1)}; break;
+      case 4: e->node = Binary{static_cast<BinaryOp>(rng_.below(9)), make(depth - 1), make(depth - 1)}; break;
       case 5: {
         Compare c;
-        std::size_t n = 2 + rng_() % 2;
+        std::size_t n = 2 + rng_.below(2);
         for (std::size_t i = 0; i < n; ++i) c.operands.push_back(make(depth - 1));
-        for (std::size_t i = 0; i + 1 < n; ++i) c.ops.push_back(static_cast<CompareOp>(rng_() % 6));
+        for (std::size_t i = 0; i + 1 < n; ++i) c.ops.push_back(static_cast<CompareOp>(rng_.below(6)));
         e->node = std::move(c);
         break;
       }
       case 6: {
-        Call c{names_[rng_() % names_.size()], {}, {}};
-        for (std::size_t i = 0, n = rng_() % 4; i < n; ++i) c.args.push_back(make(depth - 1));
+        Call c{names_[rng_.below(names_.size())], {}, {}};
+        for (std::size_t i = 0, n = rng_.below(4); i < n; ++i) c.args.push_back(make(depth - 1));
         e->node = std::move(c);
         break;
       }
       case 7: e->node = Index{make(depth - 1), make(depth - 1)}; break;
       case 8: {
-        Slice s{make(depth - 1), rng_() % 2 ? make(depth - 1) : nullptr,
-                rng_() % 2 ? make(depth - 1) : nullptr};
+        Slice s{make(depth - 1), rng_.below(2) ? make(depth - 1) : nullptr,
+                rng_.below(2) ? make(depth - 1) : nullptr};
         e->node = std::move(s);
         break;
       }
       case 9: {
         Conditional c;
-        for (std::size_t i = 0, n = 1 + rng_() % 2; i < n; ++i) {
+        for (std::size_t i = 0, n = 1 + rng_.below(2); i < n; ++i) {
           c.conditions.push_back(make(depth - 1));
           c.values.push_back(make(depth - 1));
         }
@@ -120,7 +120,7 @@ class RandomExpr {
       }
       case 10: {
         VectorLit v;
-        for (std::size_t i = 0, n = rng_() % 3; i < n; ++i) v.elements.push_back(make(depth - 1));
+        for (std::size_t i = 0, n = rng_.below(3); i < n; ++i) v.elements.push_back(make(depth - 1));
         e->node = std::move(v);
         break;
       }
@@ -130,17 +130,17 @@ class RandomExpr {
   }
 
  private:
-  std::mt19937 rng_;
+  rv::Rng rng_;
   std::vector<std::string> names_{"a", "speed", "exp", "clip", "v", "x_1"};
 
-  int pick_leaf() { return static_cast<int>(rng_() % 3); }
+  int pick_leaf() { return static_cast<int>(rng_.below(3)); }
   NumberLit number() {
     static const char* floats[] = {"0.5", "1.0", "2.5e-3", "1e9", "3.25"};
-    if (rng_() % 2) {
-      int v = static_cast<int>(rng_() % 1000);
+    if (rng_.below(2)) {
+      int v = static_cast<int>(rng_.below(1000));
       return NumberLit{std::to_string(v), true, static_cast<double>(v), v};
     }
-    return NumberLit{floats[rng_() % 5], false, 0.0, 0};
+    return NumberLit{floats[rng_.below(5)], false, 0.0, 0};
   }
 };
 

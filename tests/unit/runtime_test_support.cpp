@@ -1,3 +1,4 @@
+#include "compiler/support/random.h"
 #include "tests/unit/runtime_test_support.h"
 
 #include <cmath>
@@ -27,7 +28,7 @@ FrontendResult check_generated(const Schema& schema, uint64_t seed, const Genera
 
 namespace {
 
-double special_float(std::mt19937_64& rng) {
+double special_float(rv::Rng& rng) {
   static const double values[] = {0.0,
                                   -0.0,
                                   std::numeric_limits<double>::denorm_min(),
@@ -48,20 +49,20 @@ double special_float(std::mt19937_64& rng) {
                                   -745.2,
                                   9.223372036854775807e18,
                                   -9.3e18};
-  return values[rng() % (sizeof values / sizeof values[0])];
+  return values[rng.below((sizeof values / sizeof values[0]))];
 }
 
 }  // namespace
 
-std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng) {
+std::vector<double> random_slots(const Schema& schema, rv::Rng& rng) {
   std::vector<double> slots(schema.slot_count);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto unit = [&rng]() { return rng.uniform(-1.0, 1.0); };
   for (double& s : slots) {
-    int r = static_cast<int>(rng() % 10);
+    int r = static_cast<int>(rng.below(10));
     if (r < 3) s = special_float(rng);
-    else if (r < 6) s = unit(rng) * 10.0;
-    else if (r < 8) s = std::round(unit(rng) * 20.0);
-    else s = unit(rng) * std::pow(10.0, static_cast<double>(rng() % 600) - 300.0);
+    else if (r < 6) s = unit() * 10.0;
+    else if (r < 8) s = std::round(unit() * 20.0);
+    else s = unit() * std::pow(10.0, static_cast<double>(rng.below(600)) - 300.0);
   }
   return slots;
 }

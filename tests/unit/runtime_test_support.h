@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -13,6 +12,7 @@
 #include "compiler/frontend.h"
 #include "compiler/generate/random_program.h"
 #include "compiler/schema/schema.h"
+#include "compiler/support/random.h"
 
 namespace rv::test {
 
@@ -20,7 +20,7 @@ namespace rv::test {
 FrontendResult check_generated(const Schema& schema, uint64_t seed, const GeneratorOptions& generator = {});
 
 // One random slot array for `schema`, with special values mixed in.
-std::vector<double> random_slots(const Schema& schema, std::mt19937_64& rng);
+std::vector<double> random_slots(const Schema& schema, rv::Rng& rng);
 
 // A struct-of-arrays batch from per-environment slot arrays: slot s of
 // environment i at [s * stride + i].
