@@ -6,6 +6,7 @@ add_executable(rv_tests
   unit/golden_test.cpp
   unit/parse_test.cpp
   unit/printer_test.cpp
+  unit/random_test.cpp
   unit/check_test.cpp
   unit/schema_test.cpp
   unit/diff_test.cpp
