@@ -28,12 +28,48 @@ using nlohmann::json;
 
 std::string fit(const std::optional<double>& f) { return f ? fmt::format("{:.4g}", *f) : "-"; }
 
-std::optional<Individual> best_of(RunDb& db) {
+// The in-run best (the fitness selection used).
+std::optional<Individual> in_run_best(RunDb& db) {
   std::optional<Individual> best;
   for (Individual& i : db.all()) {
     if (beats_best(i, best ? best->fitness : std::nullopt)) best = std::move(i);
   }
   return best;
+}
+
+// The run's best: by the final re-evaluation once it is complete, else in-run.
+std::optional<Individual> best_of(RunDb& db) {
+  std::optional<FinalEvaluation> f = final_evaluation(db);
+  if (f && f->complete && f->best != 0) return db.find(f->best);
+  return in_run_best(db);
+}
+
+std::string interval_text(const MeanInterval& m) {
+  if (m.n == 0) return "no fresh seed trained";
+  return fmt::format("{:.4g} [90% {:.4g} to {:.4g}] over {} fresh seed{}", m.mean, m.lo, m.hi, m.n, m.n == 1 ? "" : "s");
+}
+
+json final_json(const FinalEvaluation& f) {
+  json rows = json::array();
+  for (const FinalScore& s : f.scores) {
+    rows.push_back({{"id", s.individual}, {"in_run_fitness", s.in_run ? json(*s.in_run) : json()},
+                    {"in_run_raw_fitness", s.in_run_raw ? json(*s.in_run_raw) : json()}, {"fitness", s.values},
+                    {"mean", s.values.empty() ? json() : json(s.fresh.mean)},
+                    {"lo", s.values.empty() ? json() : json(s.fresh.lo)},
+                    {"hi", s.values.empty() ? json() : json(s.fresh.hi)}, {"planned", s.planned}, {"failed", s.failed}});
+  }
+  return {{"complete", f.complete}, {"best", f.best ? json(f.best) : json()}, {"level", 0.9}, {"individuals", rows}};
+}
+
+// `runs show`: the final re-evaluation beside the in-run fitness.
+void print_final(const FinalEvaluation& f) {
+  fmt::print("\nfinal re-evaluation on fresh seeds{} (the run's best is named by it):\n",
+             f.complete ? "" : ", not complete yet");
+  fmt::print("{:>4} {:>9} {:>9}  {}\n", "id", "in-run", "raw", "re-evaluated");
+  for (const FinalScore& s : f.scores) {
+    fmt::print("{:>4} {:>9} {:>9}  {}{}{}\n", s.individual, fit(s.in_run), fit(s.in_run_raw), interval_text(s.fresh),
+               s.failed ? fmt::format(", {} failed", s.failed) : "", s.individual == f.best ? "  <- best" : "");
+  }
 }
 
 CompileRates compile_rates(const std::vector<Individual>& all) {
@@ -122,7 +158,13 @@ int show(RunDb& db, const std::string& run, bool as_json) {
       row["generation"] = u.generation;
       j["llm_per_generation"].push_back(row);
     }
-    for (const Individual& i : all) j["individuals"].push_back(individual_json(i));
+    for (const Individual& i : all) {
+      json row = individual_json(i);
+      row["seed_fitness"] = seed_fitness(db, i);
+      j["individuals"].push_back(row);
+    }
+    std::optional<FinalEvaluation> f = final_evaluation(db);
+    j["final_evaluation"] = f ? final_json(*f) : json();
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -143,7 +185,13 @@ int show(RunDb& db, const std::string& run, bool as_json) {
                i.op, status_name(i.status), fit(i.fitness), fit(i.raw_fitness),
                i.selected ? (*i.selected ? "yes" : "no") : "-", fmt::join(i.parents, ","));
     if (i.status == Status::Failed) fmt::print("       error: {}\n", i.error.substr(0, i.error.find('\n')));
+    std::vector<double> seeds = seed_fitness(db, i);
+    if (seeds.size() > 1) {
+      MeanInterval m = bootstrap_mean(seeds, 0.9, static_cast<uint64_t>(i.id));
+      fmt::print("       seeds: {:.4g} (mean {:.4g}, sd {:.3g})\n", fmt::join(seeds, " "), m.mean, m.sd);
+    }
   }
+  if (std::optional<FinalEvaluation> f = final_evaluation(db)) print_final(*f);
   print_llm(db, rates);
   return 0;
 }
@@ -157,11 +205,26 @@ int best(RunDb& db, const std::optional<std::string>& emit) {
   if (emit) {
     if (*emit == "-") std::cout << b->program;
     else write_file_atomic(*emit, b->program);
-    if (*emit != "-") fmt::print(stderr, "wrote individual {} (fitness {:.6g}) to {}\n", b->id, *b->fitness, *emit);
+    if (*emit != "-") fmt::print(stderr, "wrote individual {} (in-run fitness {:.6g}) to {}\n", b->id, *b->fitness, *emit);
     return 0;
   }
-  fmt::print("best: individual {} (generation {}, island {}, {}), fitness {:.6g}{}\n", b->id, b->generation, b->island,
-             b->op, *b->fitness, b->raw_fitness ? fmt::format(" (automatic fitness {:.6g})", *b->raw_fitness) : "");
+  std::optional<FinalEvaluation> f = final_evaluation(db);
+  if (f && f->complete && f->best == b->id) {
+    fmt::print("best: individual {} (generation {}, island {}, {}), re-evaluated fitness {}\n", b->id, b->generation,
+               b->island, b->op, interval_text(f->scores.front().fresh));
+    fmt::print("in-run fitness {:.6g}{}, which chose it among the {} re-evaluated\n", *b->fitness,
+               b->raw_fitness ? fmt::format(" (automatic fitness {:.6g})", *b->raw_fitness) : "", f->scores.size());
+    std::optional<Individual> lucky = in_run_best(db);
+    if (lucky && lucky->id != b->id) {
+      fmt::print("the in-run best was individual {} (in-run fitness {:.6g}); re-evaluated it scored less\n", lucky->id,
+                 *lucky->fitness);
+    }
+  } else {
+    fmt::print("best: individual {} (generation {}, island {}, {}), in-run fitness {:.6g}{}{}\n", b->id, b->generation,
+               b->island, b->op, *b->fitness,
+               b->raw_fitness ? fmt::format(" (automatic fitness {:.6g})", *b->raw_fitness) : "",
+               f ? " (the final re-evaluation is not complete)" : " (not re-evaluated)");
+  }
   if (!b->train_dir.empty()) fmt::print("training: {}\n", b->train_dir);
   if (!b->feedback.empty()) fmt::print("feedback:\n{}\n", b->feedback);
   fmt::print("\n{}", b->program);

@@ -16,10 +16,12 @@ revolvec_embed(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_prompts.cpp"
 add_library(rv_evolution STATIC
   store/sqlite.cpp
   store/run_db.cpp
+  store/run_db_evaluations.cpp
   store/run_summary.cpp
   run/config.cpp
   run/run_dir.cpp
   run/evolution_loop.cpp
+  run/loop_evaluations.cpp
   run/live_view.cpp
   execute/executor.cpp
   execute/local_executor.cpp
@@ -29,6 +31,7 @@ add_library(rv_evolution STATIC
   execute/slurm_probe.cpp
   execute/slurm_executor.cpp
   algorithm/sampling.cpp
+  algorithm/interval.cpp
   algorithm/population.cpp
   operators/program_index.cpp
   operators/tree_edit.cpp

@@ -22,7 +22,7 @@
 namespace rv::evo {
 
 
-enum class Purpose : uint64_t { Plan = 1, Operator = 2, Init = 3, Feedback = 4, TrainSeed = 5 };
+enum class Purpose : uint64_t { Plan = 1, Operator = 2, Init = 3, Feedback = 4, TrainSeed = 5, FinalSeed = 6 };
 
 // The stream for one decision.
 Rng stream(uint64_t run_seed, int generation, int slot, int attempt, Purpose purpose);

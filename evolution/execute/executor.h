@@ -28,6 +28,7 @@ struct TrainingJob {
   std::string out_dir;            // where result.json will be (exists, empty)
   std::string log_path;           // stdout and stderr of the training
   double timeout_seconds = 0;     // wall-clock limit (0: none)
+  int64_t evaluation = 0;         // the evaluations row it serves (0: the individual's own training)
 };
 
 enum class EndKind {
@@ -44,7 +45,13 @@ struct JobEnd {
   int exit_code = 0;
   std::string message;  // a human-readable account ("exit status 3", "killed by signal 9", ...)
   double wall_seconds = 0;
+  int64_t evaluation = 0;  // the job's TrainingJob::evaluation
 };
+
+// How `job` ended.
+inline JobEnd job_end(const TrainingJob& job, EndKind kind, int exit_code, std::string message, double wall) {
+  return {job.individual, kind, exit_code, std::move(message), wall, job.evaluation};
+}
 
 class Executor {
  public:

@@ -80,13 +80,13 @@ std::optional<JobEnd> LocalExecutor::start(const TrainingJob& job) {
   argv.push_back(nullptr);
   int log = ::open(job.log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) {
-    return JobEnd{job.individual, EndKind::NotStarted, 0,
-                  fmt::format("cannot open the training log {}: {}", job.log_path, strerror(errno)), 0};
+    return job_end(job, EndKind::NotStarted, 0,
+                  fmt::format("cannot open the training log {}: {}", job.log_path, strerror(errno)), 0);
   }
   int report[2];
   if (pipe2(report, O_CLOEXEC) != 0) {
     ::close(log);
-    return JobEnd{job.individual, EndKind::NotStarted, 0, fmt::format("pipe: {}", strerror(errno)), 0};
+    return job_end(job, EndKind::NotStarted, 0, fmt::format("pipe: {}", strerror(errno)), 0);
   }
   pid_t parent = getpid();
   pid_t pid = fork();
@@ -108,7 +108,7 @@ std::optional<JobEnd> LocalExecutor::start(const TrainingJob& job) {
   ::close(report[1]);
   if (pid < 0) {
     ::close(report[0]);
-    return JobEnd{job.individual, EndKind::NotStarted, 0, fmt::format("fork: {}", strerror(errno)), 0};
+    return job_end(job, EndKind::NotStarted, 0, fmt::format("fork: {}", strerror(errno)), 0);
   }
   setpgid(pid, pid);
   int child_errno = 0;
@@ -116,8 +116,8 @@ std::optional<JobEnd> LocalExecutor::start(const TrainingJob& job) {
   ::close(report[0]);
   if (n == sizeof child_errno) {
     waitpid(pid, nullptr, 0);
-    return JobEnd{job.individual, EndKind::NotStarted, 0,
-                  fmt::format("cannot run `{}`: {}", job.argv[0], strerror(child_errno)), 0};
+    return job_end(job, EndKind::NotStarted, 0,
+                  fmt::format("cannot run `{}`: {}", job.argv[0], strerror(child_errno)), 0);
   }
   running_[pid] = Running{job, pid, std::chrono::steady_clock::now(), false};
   return std::nullopt;
@@ -152,7 +152,7 @@ void LocalExecutor::reap(std::vector<JobEnd>& ended) {
     }
     killpg(it->first, SIGKILL);  // anything the trainer left behind
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.started).count();
-    JobEnd end{it->second.job.individual, EndKind::Exited, 0, describe_status(status), wall};
+    JobEnd end = job_end(it->second.job, EndKind::Exited, 0, describe_status(status), wall);
     if (it->second.timed_out) {
       end.kind = EndKind::TimedOut;
       end.message = fmt::format("killed after the timeout of {} s", it->second.job.timeout_seconds);

@@ -218,7 +218,7 @@ std::size_t SlurmExecutor::running() const {
 JobEnd SlurmExecutor::end_of(const Task& t, const TaskVerdict& v) const {
   double wall = std::chrono::duration<double>(Clock::now() - t.submitted).count();
   std::string message = fmt::format("Slurm task {}_{} {}", t.array_job, t.index, v.message);
-  return {t.job.individual, v.kind, v.code, message, wall};
+  return job_end(t.job, v.kind, v.code, message, wall);
 }
 
 // Applies one verdict; true when the task is finished with (reported or lost).

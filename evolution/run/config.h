@@ -51,6 +51,8 @@ struct RunSection {
   double parent_temperature = 0.5;      // softmax temperature over normalised member fitness
   double fitness_threshold = std::numeric_limits<double>::infinity();  // stop once reached
   int proposal_attempts = 3;            // operator calls per slot before the slot is given up
+  int final_top_k = 3;                  // after the last generation, the fittest this many are re-evaluated (0: none)
+  int final_evaluation_seeds = 5;       // fresh training seeds each of them is re-evaluated on
 };
 
 struct OfflineSection {
@@ -105,6 +107,7 @@ struct TrainingSection {
   int threads = 1;                      // threads per training
   double timeout_seconds = 86400;       // a training running longer is killed and failed
   int retries = 0;                      // re-runs of a failed training before the individual fails
+  int seeds_per_individual = 1;         // trainings per individual on derived seeds; fitness is their mean
 };
 
 // Where trainings run: "local" (child processes of the loop, at most

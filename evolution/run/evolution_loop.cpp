@@ -13,6 +13,7 @@
 #include "evolution/algorithm/population.h"
 #include "evolution/algorithm/sampling.h"
 #include "envs/task/training_result.h"
+#include "evolution/store/run_summary.h"
 
 namespace rv::evo {
 
@@ -36,8 +37,27 @@ bool is_eureka(const RunConfig& c) { return c.run.strategy == Strategy::Eureka; 
 
 }  // namespace
 
-uint64_t training_seed(uint64_t run_seed, int generation, int slot) {
-  return stream(run_seed, generation, slot, 0, Purpose::TrainSeed).next() >> 33;
+std::string training_failure(const JobEnd& end, const std::string& dir, const std::string& task, int64_t steps,
+                             uint64_t seed) {
+  envs::ResultCheck check = envs::read_training_result(dir, envs::load_task(task)->name(), steps, seed);
+  std::string error;
+  if (end.kind == EndKind::Exited && end.exit_code == 0) {
+    error = "the training exited 0 but " + check.error;
+  } else {
+    error = fmt::format("the training {}", end.message);
+    if (!check.result && check.error.rfind("result.json says", 0) == 0) error += "; " + check.error;
+  }
+  return error + log_tail((fs::path(dir) / "train.log").string());
+}
+
+uint64_t training_seed(uint64_t run_seed, int generation, int slot) { return replica_seed(run_seed, generation, slot, 0); }
+
+uint64_t replica_seed(uint64_t run_seed, int generation, int slot, int replica) {
+  return stream(run_seed, generation, slot, replica, Purpose::TrainSeed).next() >> 33;
+}
+
+uint64_t final_seed(uint64_t run_seed, int generation, int slot, int replica) {
+  return stream(run_seed, generation, slot, replica, Purpose::FinalSeed).next() >> 33;
 }
 
 EvolutionLoop::EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Operator& op,
@@ -49,6 +69,14 @@ EvolutionLoop::EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Op
 
 LoopEnd EvolutionLoop::run() {
   recover();
+  LoopEnd end = evolve();
+  if (end != LoopEnd::Finished && end != LoopEnd::ThresholdReached) return end;
+  if (!reevaluate()) return LoopEnd::Stopped;
+  write_best();
+  return end;
+}
+
+LoopEnd EvolutionLoop::evolve() {
   for (int g = 0; g < c_.run.generations; ++g) {
     current_ = g;
     if (db_.phase(g) == Phase::Done) {
@@ -95,6 +123,7 @@ void EvolutionLoop::recover() {
             fmt::format("training attempt {} was in flight when the loop stopped: trained again",
                         ind.training_attempts));
   }
+  recover_evaluations();
 }
 
 Population population_before(RunDb& db, const RunConfig& c, int g) {
@@ -280,9 +309,12 @@ TrainingJob EvolutionLoop::job_for(Individual& ind) {
 }
 
 bool EvolutionLoop::train(int g) {
+  add_seed_rows(g);
   std::vector<TrainingJob> jobs;
   std::vector<Individual> inds;
+  std::vector<int64_t> ids;
   for (Individual& ind : db_.generation(g)) {
+    ids.push_back(ind.id);
     if (ind.status != Status::Proposed) continue;
     jobs.push_back(job_for(ind));
     inds.push_back(ind);
@@ -293,12 +325,22 @@ bool EvolutionLoop::train(int g) {
     inds[k].executor_handle = handles[k];
     db_.update(inds[k]);
   }
+  submit_pending(pending_of(ids, EvalPurpose::Seed));
+  if (!drain()) return false;
+  average_seeds(g);
+  return true;
+}
+
+bool EvolutionLoop::drain() {
   while (exec_.active() > 0) {
     if (stopping()) {
       exec_.cancel_all();
       return false;
     }
-    for (const JobEnd& end : exec_.poll(std::chrono::milliseconds(250))) finish_training(end);
+    for (const JobEnd& end : exec_.poll(std::chrono::milliseconds(250))) {
+      if (end.evaluation != 0) finish_evaluation(end);
+      else finish_training(end);
+    }
     report();
   }
   return true;
@@ -307,7 +349,6 @@ bool EvolutionLoop::train(int g) {
 void EvolutionLoop::finish_training(const JobEnd& end) {
   Individual ind = *db_.find(end.individual);
   uint64_t seed = training_seed(c_.run.seed, ind.generation, ind.slot);
-  std::string error;
   if (end.kind == EndKind::Exited && end.exit_code == 0) {
     envs::ResultCheck check = envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
     if (check.result) {
@@ -321,13 +362,8 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
       });
       return;
     }
-    error = "the training exited 0 but " + check.error;
-  } else {
-    error = fmt::format("the training {}", end.message);
-    envs::ResultCheck check = envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
-    if (!check.result && check.error.rfind("result.json says", 0) == 0) error += "; " + check.error;
   }
-  error += log_tail((fs::path(ind.train_dir) / "train.log").string());
+  std::string error = training_failure(end, ind.train_dir, c_.run.task, c_.training.steps, seed);
   ++ind.training_failures;
   ind.error = error;
   if (ind.training_failures <= c_.training.retries) {
@@ -400,14 +436,27 @@ bool EvolutionLoop::threshold_reached() const {
   return false;
 }
 
+// RUN/best.rv: the fittest individual; once the final re-evaluation is
+// complete, the one with the best mean over fresh seeds, with both numbers.
 void EvolutionLoop::write_best() {
   std::optional<Individual> best;
   for (Individual& i : db_.all()) {
-    if (i.status == Status::Rated && i.fitness && (!best || *i.fitness > *best->fitness)) best = std::move(i);
+    if (beats_best(i, best ? best->fitness : std::nullopt)) best = std::move(i);
   }
   if (!best) return;
-  write_file_atomic(dir_.best_path(), fmt::format("# best of run {}: individual {} (generation {}), fitness {:.6g}\n{}",
-                                                  dir_.root(), best->id, best->generation, *best->fitness, best->program));
+  std::string header = fmt::format("# best of run {}: individual {} (generation {}), fitness {:.6g}\n", dir_.root(),
+                                   best->id, best->generation, *best->fitness);
+  std::optional<FinalEvaluation> final = final_evaluation(db_);
+  if (final && final->complete && final->best != 0) {
+    const FinalScore& s = final->scores.front();
+    best = db_.find(final->best);
+    header = fmt::format(
+        "# best of run {}: individual {} (generation {}), re-evaluated fitness {:.6g} "
+        "[90% interval {:.6g} to {:.6g}] over {} fresh seeds; in-run fitness {:.6g}\n",
+        dir_.root(), best->id, best->generation, s.fresh.mean, s.fresh.lo, s.fresh.hi, s.fresh.n,
+        s.in_run.value_or(NAN));
+  }
+  write_file_atomic(dir_.best_path(), header + best->program);
 }
 
 Progress EvolutionLoop::progress() const {

@@ -15,6 +15,11 @@
 //              into fitness and feedback;
 //   selecting  selection, eviction and migration in one transaction, which
 //              also marks the generation done.
+// With training.seeds_per_individual = S > 1 an individual is trained S
+// times on derived seeds (its own training and S - 1 evaluation rows) and
+// its automatic fitness is the mean. After the last generation the fittest
+// run.final_top_k are trained again on run.final_evaluation_seeds fresh
+// seeds, and the run's best is named by that mean (run_summary.h).
 // Every random choice comes from a stream keyed by its place (sampling.h),
 // so a resumed run continues exactly as an uninterrupted one would.
 #pragma once
@@ -75,6 +80,7 @@ class EvolutionLoop {
   bool fill_slot(int g, int slot, int first_attempt, ProgramIndex& known);
   Individual store_proposal(int g, int slot, int attempt, int island, const OperatorRequest& r, const Proposal& p);
   void known_programs(ProgramIndex& known) const;  // every program of the run that is not invalid
+  LoopEnd evolve();      // the generations
   bool train(int g);     // false: stopped
   bool rate(int g);      // false: stopped
   void select(int g);
@@ -86,6 +92,16 @@ class EvolutionLoop {
   TrainingJob job_for(Individual& ind);
   void write_transcript(const Individual& ind);
   void finish_training(const JobEnd& end);
+  bool drain();          // polls the executor until every job ended; false: stopped
+  // Trainings beyond an individual's own (loop_evaluations.cpp).
+  void add_seed_rows(int g);
+  void submit_pending(const std::vector<Evaluation>& rows);
+  TrainingJob start_evaluation(Evaluation& e);
+  void finish_evaluation(const JobEnd& end);
+  void recover_evaluations();
+  void average_seeds(int g);
+  bool reevaluate();     // false: stopped
+  std::vector<Evaluation> pending_of(const std::vector<int64_t>& individuals, EvalPurpose purpose) const;
   bool stopping() const { return hooks_.stop && hooks_.stop->load(); }
   void report();
 
@@ -106,6 +122,22 @@ class EvolutionLoop {
 
 // The training seed of an individual (the same on every retry and resume).
 uint64_t training_seed(uint64_t run_seed, int generation, int slot);
+
+// Why a training in `dir` did not count: how it ended, what its result
+// file says, and the last lines of its log.
+std::string training_failure(const JobEnd& end, const std::string& dir, const std::string& task, int64_t steps,
+                             uint64_t seed);
+
+// The seed of an individual's replica r: r = 0 is its own training's
+// (training_seed), r > 0 its further fitness seeds.
+uint64_t replica_seed(uint64_t run_seed, int generation, int slot, int replica);
+// The r-th fresh seed of an individual's final re-evaluation (a stream
+// apart from every training seed of the run).
+uint64_t final_seed(uint64_t run_seed, int generation, int slot, int replica);
+
+// The training of an evaluation row's current attempt (its dir).
+TrainingJob evaluation_job(const RunConfig& config, const RunDir& dir, const std::string& revolvec,
+                           const Individual& ind, const Evaluation& e);
 
 // The training of `ind`'s attempt `attempt` (1-based): the rendered
 // command, its directory and log. Creates nothing.

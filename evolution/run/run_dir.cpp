@@ -35,6 +35,10 @@ std::string RunDir::training_dir(int64_t id, int attempt) const {
   return (fs::path(individual_dir(id)) / fmt::format("train-{}", attempt)).string();
 }
 
+std::string RunDir::evaluation_dir(int64_t id, const std::string& purpose, int replica, int attempt) const {
+  return (fs::path(individual_dir(id)) / fmt::format("{}-{}-{}", purpose, replica, attempt)).string();
+}
+
 void RunDir::lock() {
   std::string path = (fs::path(root_) / "lock").string();
   lock_fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

@@ -7,6 +7,9 @@
 //   RUN/individuals/<id>/llm.json            the LLM transcript of its proposal
 //   RUN/individuals/<id>/train-<k>/          one directory per training attempt:
 //                         result.json, train.log, policy, trajectories, curve
+//   RUN/individuals/<id>/seed-<r>-<k>/       further fitness seeds (training.seeds_per_individual)
+//   RUN/individuals/<id>/final-<r>-<k>/      the final re-evaluation's fresh seeds
+//                         (replica r, attempt k; laid out as train-<k>)
 //   RUN/individuals/<id>/video_<k>.webm      human mode: the judged rollouts
 // A fresh directory per training attempt means a stale trainer can never
 // overwrite the result of the attempt that counts.
@@ -28,6 +31,7 @@ class RunDir {
   std::string individual_dir(int64_t id) const;
   std::string program_path(int64_t id) const;
   std::string training_dir(int64_t id, int attempt) const;
+  std::string evaluation_dir(int64_t id, const std::string& purpose, int replica, int attempt) const;
 
   // Holds RUN/lock until destruction; throws naming the holder when another
   // process has it.

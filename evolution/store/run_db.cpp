@@ -142,6 +142,10 @@ RunDb RunDb::open(const std::string& path) {
     r.migrate_from_1();
     version = r.meta("schema_version");
   }
+  if (version == "2") {
+    r.migrate_from_2();
+    version = r.meta("schema_version");
+  }
   if (version != std::to_string(kSchemaVersion)) {
     throw DbError(fmt::format("{}: run database schema version `{}`, this revolvec reads {}", path,
                               version, kSchemaVersion));
@@ -167,7 +171,18 @@ ALTER TABLE llm_calls ADD COLUMN cost REAL NOT NULL DEFAULT 0;
   });
 }
 
+// Version 3 added the evaluations table: further fitness seeds and the
+// final re-evaluation. A run made before has none of either.
+void RunDb::migrate_from_2() {
+  db_.transaction([&] {
+    create_evaluations_table();
+    set_meta("schema_version", "3");
+    log(-1, 0, "migrate", "run database schema 2 -> 3 (fitness seeds and final re-evaluations)");
+  });
+}
+
 void RunDb::create_tables() {
+  create_evaluations_table();
   db_.exec(R"sql(
 CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE individuals(
@@ -487,7 +502,7 @@ std::string RunDb::canonical_dump() const {
     out += fmt::format("generation {} {} best {:.17g} mean {:.17g} trained {} failed {}\n",
                        g.integer(0), g.text(1), g.real(2), g.real(3), g.integer(4), g.integer(5));
   }
-  return out;
+  return out + canonical_evaluations();
 }
 
 }  // namespace rv::evo

@@ -10,6 +10,8 @@
 //   events        a log of state changes, for `revolvec runs show`
 //   feedback_rounds, comparisons, human_ratings
 //                 the human-feedback interface (feedback/human_feedback.h)
+//   evaluations   trainings beyond an individual's own: further fitness
+//                 seeds and the final re-evaluation (evaluation.h)
 //   evaluators, assignments
 //                 the feedback server's tokens and pair schedule, created
 //                 when first needed (feedback/evaluators.h, pair_schedule.h)
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "evolution/store/evaluation.h"
 #include "evolution/store/individual.h"
 #include "evolution/store/sqlite.h"
 
@@ -66,7 +69,7 @@ LlmUsage total_usage(const std::vector<LlmUsage>& per_generation);
 
 class RunDb {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   // Creates the file and its tables (fails if the database exists).
   static RunDb create(const std::string& path, const std::string& config_toml);
@@ -106,6 +109,15 @@ class RunDb {
 
   void log(int generation, int64_t individual, const std::string& kind, const std::string& message);
 
+  // Trainings beyond an individual's own (run_db_evaluations.cpp). `add`
+  // inserts the row unless (individual, purpose, replica) has one already,
+  // and returns the id of the row that is there.
+  int64_t add_evaluation(const Evaluation& e);
+  void update_evaluation(const Evaluation& e);  // status, attempts, failures, dir, handle, fitness, error
+  std::optional<Evaluation> find_evaluation(int64_t id) const;
+  std::vector<Evaluation> evaluations() const;  // by individual, purpose, replica
+  std::vector<Evaluation> evaluations_of(int64_t individual, EvalPurpose purpose) const;  // by replica
+
   // Everything that decides the evolution (individuals without times and
   // paths, membership, generations), as text: equal for equal runs.
   std::string canonical_dump() const;
@@ -114,6 +126,9 @@ class RunDb {
   explicit RunDb(Database db) : db_(std::move(db)) {}
   void create_tables();
   void migrate_from_1();
+  void migrate_from_2();
+  void create_evaluations_table();
+  std::string canonical_evaluations() const;
   Database db_;
 };
 

@@ -1,6 +1,10 @@
 // The run summaries shared by `runs` and `report` (run_summary.h).
 #include "evolution/store/run_summary.h"
 
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+
 namespace rv::evo {
 
 bool beats_best(const Individual& candidate, const std::optional<double>& best_fitness) {
@@ -13,6 +17,46 @@ void CompileRates::add(const Individual& individual) {
   ++proposals;
   first_try += *individual.compiled_first_try;
   after_repair += individual.status != Status::Invalid;
+}
+
+std::vector<double> seed_fitness(const RunDb& db, const Individual& individual) {
+  if (individual.result.empty()) return {};
+  nlohmann::json own = nlohmann::json::parse(individual.result, nullptr, false);
+  if (!own.is_object() || !own.contains("fitness") || !own["fitness"].is_number()) return {};
+  std::vector<double> out{own["fitness"].get<double>()};
+  for (const Evaluation& e : db.evaluations_of(individual.id, EvalPurpose::Seed)) {
+    if (e.status == EvalStatus::Trained && e.fitness) out.push_back(*e.fitness);
+  }
+  return out;
+}
+
+std::optional<FinalEvaluation> final_evaluation(const RunDb& db) {
+  std::map<int64_t, FinalScore> by_id;
+  bool complete = true;
+  for (const Evaluation& e : db.evaluations()) {
+    if (e.purpose != EvalPurpose::Final) continue;
+    FinalScore& s = by_id[e.individual];
+    s.individual = e.individual;
+    ++s.planned;
+    if (e.status == EvalStatus::Trained && e.fitness) s.values.push_back(*e.fitness);
+    s.failed += e.status == EvalStatus::Failed;
+    complete = complete && (e.status == EvalStatus::Trained || e.status == EvalStatus::Failed);
+  }
+  if (by_id.empty()) return std::nullopt;
+  FinalEvaluation f;
+  f.complete = complete;
+  for (auto& [id, s] : by_id) {
+    std::optional<Individual> ind = db.find(id);
+    if (ind) s.in_run = ind->fitness, s.in_run_raw = ind->raw_fitness;
+    s.fresh = bootstrap_mean(s.values, 0.9, static_cast<uint64_t>(id));
+    f.scores.push_back(std::move(s));
+  }
+  std::stable_sort(f.scores.begin(), f.scores.end(), [](const FinalScore& a, const FinalScore& b) {
+    if (a.values.empty() != b.values.empty()) return b.values.empty();
+    return !a.values.empty() && a.fresh.mean > b.fresh.mean;
+  });
+  if (!f.scores.front().values.empty()) f.best = f.scores.front().individual;
+  return f;
 }
 
 CompileRates& CompileRates::operator+=(const CompileRates& other) {

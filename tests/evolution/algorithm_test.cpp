@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "evolution/algorithm/interval.h"
 #include "evolution/algorithm/population.h"
 #include "evolution/store/run_db.h"
 #include "support.h"
@@ -146,4 +147,30 @@ TEST_CASE("run database: membership before a generation, on a hand-built databas
   REQUIRE(back);
   CHECK(back->fitness == doctest::Approx(0.1));
   CHECK(back->status == Status::Rated);
+}
+
+TEST_CASE("interval: the bootstrap mean's interval brackets the mean, narrows with agreement, and is reproducible") {
+  std::vector<double> values{0.23, 0.72, 0.41, 0.55, 0.38};
+  MeanInterval m = bootstrap_mean(values, 0.9, 1);
+  CHECK(m.n == 5);
+  CHECK(m.mean == doctest::Approx(0.458));
+  CHECK(m.sd == doctest::Approx(0.18539));
+  CHECK(m.lo < m.mean);
+  CHECK(m.mean < m.hi);
+  CHECK(m.lo >= 0.23);  // never outside the values
+  CHECK(m.hi <= 0.72);
+  CHECK(m.hi - m.lo < 0.72 - 0.23);
+  MeanInterval again = bootstrap_mean(values, 0.9, 1);
+  CHECK(again.lo == m.lo);
+  CHECK(again.hi == m.hi);
+  MeanInterval wider = bootstrap_mean(values, 0.99, 1);
+  CHECK(wider.hi - wider.lo > m.hi - m.lo);
+  std::vector<double> close{0.50, 0.51, 0.49, 0.50, 0.50};
+  MeanInterval tight = bootstrap_mean(close, 0.9, 1);
+  CHECK(tight.hi - tight.lo < 0.02);
+  MeanInterval one = bootstrap_mean(std::vector<double>{0.7}, 0.9, 1);
+  CHECK((one.lo == 0.7 && one.hi == 0.7 && one.sd == 0));
+  MeanInterval none = bootstrap_mean(std::vector<double>{}, 0.9, 1);
+  CHECK(none.n == 0);
+  CHECK(std::isnan(none.mean));
 }

@@ -22,8 +22,11 @@
 // A comment `# fake-trainer: MODE` in the program makes it misbehave:
 // crash (abort), hang (sleep until killed), garbage (write a broken
 // result.json), nan (a null fitness), noresult (exit 0 without a file),
-// fail (status "failed", exit 3), flaky (fail on attempt directories
-// train-1, succeed after). REVOLVEC_FAKE_SLEEP_MS=N sleeps N ms first.
+// fail (status "failed", exit 3), flaky (fail on first attempts, the
+// directories train-1, seed-<r>-1 and final-<r>-1; succeed after).
+// REVOLVEC_FAKE_SLEEP_MS=N sleeps N ms first.
+// --seed-noise A adds A * U(-1, 1), drawn from the seed, to the fitness:
+// the luck of a seed that multi-seed fitness and re-evaluation average out.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -41,6 +44,7 @@
 #include <thread>
 
 #include "compiler/frontend.h"
+#include "compiler/support/random.h"
 #include "compiler/diagnostics/render.h"
 #include "envs/baseline_policy.h"
 #include "envs/core/trajectory.h"
@@ -58,6 +62,7 @@ struct Args {
   std::string program, task, out;
   int64_t steps = 0;
   uint64_t seed = 0;
+  double seed_noise = 0;  // --seed-noise A: fitness + A * U(-1, 1) drawn from the seed, as a real training's luck
 };
 
 Args parse_args(int argc, char** argv) {
@@ -73,6 +78,7 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--seed") a.seed = std::stoull(next());
     else if (s == "--out") a.out = next();
     else if (s == "--threads") next();
+    else if (s == "--seed-noise") a.seed_noise = std::stod(next());
     else if (a.program.empty()) a.program = s;
     else throw std::invalid_argument("unexpected argument " + s);
   }
@@ -197,7 +203,9 @@ std::optional<int> act_out(const Args& a, const std::string& mode) {
   if (mode == "noresult") return 0;
   if (mode == "garbage") return write(fs::path(a.out) / "result.json", "{\"status\": \"ok\", \"fitn"), 0;
   if (mode == "fail") return fail(a, "the fake trainer was told to fail", 3);
-  if (mode == "flaky" && fs::path(a.out).filename() == "train-1") return fail(a, "flaky: first attempt fails", 4);
+  std::string dir = fs::path(a.out).filename().string();
+  bool first_attempt = dir.size() >= 2 && dir.compare(dir.size() - 2, 2, "-1") == 0;  // train-1, seed-2-1, final-0-1
+  if (mode == "flaky" && first_attempt) return fail(a, "flaky: first attempt fails", 4);
   return std::nullopt;
 }
 
@@ -232,6 +240,7 @@ int run(const Args& a) {
   write(fs::path(a.out) / "curve.csv", "step,return\n0,0\n");
   rv::envs::TrainingResult result;
   result.task = task->name(), result.steps = a.steps, result.seed = a.seed;
+  if (a.seed_noise > 0) fit += a.seed_noise * rv::Rng(a.seed).uniform(-1.0, 1.0);
   result.fitness = mode == "nan" ? std::nan("") : fit;
   result.episode_fitness = ev.fitness.get<std::vector<double>>();
   result.component_stats = eval.stats().to_json();

@@ -34,13 +34,12 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-}  // namespace
-
-TEST_CASE("kill -9 at several points, then resume: the same final database") {
-  RunConfig c = fake_run_config("loop", 3, 4);
-  std::string reference = temp_dir("kill_reference");
+// Kills `revolvec evolve` on `c` at several points and resumes it until it
+// finishes; its database must equal the one of an uninterrupted run.
+void kill_and_resume(const RunConfig& c, const std::string& name) {
+  std::string reference = temp_dir(name + "_reference");
   REQUIRE(evolve(c, reference) == LoopEnd::Finished);
-  std::string work = temp_dir("kill_work");
+  std::string work = temp_dir(name + "_work");
   std::string config = work + "/config.toml";
   write_file_atomic(config, config_to_toml(c));
   std::string dir = work + "/run";
@@ -75,4 +74,18 @@ TEST_CASE("kill -9 at several points, then resume: the same final database") {
   CHECK(finished);
   CHECK(kills >= 3);
   CHECK(dump(dir) == dump(reference));
+}
+
+}  // namespace
+
+TEST_CASE("kill -9 at several points, then resume: the same final database") {
+  kill_and_resume(fake_run_config("loop", 3, 4), "kill");
+}
+
+TEST_CASE("kill -9 with fitness seeds and a final re-evaluation, then resume: the same final database") {
+  RunConfig c = fake_run_config("loop", 2, 3);
+  c.training.seeds_per_individual = 2;
+  c.run.final_top_k = 2;
+  c.run.final_evaluation_seeds = 3;
+  kill_and_resume(c, "kill_seeds");
 }

@@ -48,9 +48,18 @@ TEST_CASE("run database: a schema 1 run is migrated in place and keeps its rows"
   LlmUsage total = total_usage(db.llm_usage());
   CHECK(total.calls == 1);
   CHECK(total.prompt_tokens + total.completion_tokens == 120);
+  CHECK(db.evaluations().empty());  // version 3's table, empty for an older run
+  Evaluation e;
+  e.individual = 1;
+  e.replica = 1;
+  e.seed = 42;
+  int64_t id = db.add_evaluation(e);
+  CHECK(db.add_evaluation(e) == id);  // one row per (individual, purpose, replica)
   // A second open finds it current and changes nothing.
   RunDb again = RunDb::open(path);
   CHECK(again.all().size() == 1);
+  REQUIRE(again.evaluations().size() == 1);
+  CHECK(again.evaluations()[0].seed == 42);
 }
 
 TEST_CASE("run database: a newer schema is refused with both versions named") {
@@ -59,7 +68,7 @@ TEST_CASE("run database: a newer schema is refused with both versions named") {
     RunDb db = RunDb::create(dir + "/run.db", "");
     db.set_meta("schema_version", "99");
   }
-  CHECK_THROWS_WITH_AS(RunDb::open(dir + "/run.db"), doctest::Contains("schema version `99`, this revolvec reads 2"),
+  CHECK_THROWS_WITH_AS(RunDb::open(dir + "/run.db"), doctest::Contains("schema version `99`, this revolvec reads 3"),
                        DbError);
 }
 

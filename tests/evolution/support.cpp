@@ -67,6 +67,7 @@ RunConfig fake_run_config(const std::string& env, int generations, int individua
   c.training.steps = 1000;
   c.training.slots = 2;
   c.training.timeout_seconds = 30;
+  c.run.final_top_k = 0;  // the re-evaluation's own tests (seeds_test.cpp, kill_test.cpp) turn it on
   c.feedback.poll_seconds = 0.05;
   return c;
 }

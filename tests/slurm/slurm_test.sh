@@ -100,7 +100,12 @@ evolve)
     { fail "the slurm run exited $?"; cat "$tmp/slurm.log"; }
   grep -q "probe job ran on node" "$tmp/slurm.log" || fail "no probe line"
   grep -q "finished" "$tmp/slurm.log" || fail "the run did not finish"
-  [ "$(arrays "$tmp/slurm" quick)" = 2 ] || fail "expected 2 job arrays, found $(arrays "$tmp/slurm" quick)"
+  # one array per generation, and one for the final re-evaluation (the preset's 2 x 3 fresh seeds)
+  [ "$(arrays "$tmp/slurm" quick)" = 3 ] || fail "expected 3 job arrays, found $(arrays "$tmp/slurm" quick)"
+  [ "$(ls -d "$tmp"/slurm/individuals/*/final-*-1 | wc -l)" = 6 ] || fail "expected 6 final re-evaluation trainings"
+  for f in "$tmp"/slurm/individuals/*/final-*-1; do
+    [ "$(cat "$f/slurm-exit" 2>/dev/null)" = 0 ] || fail "$f: no exit file"
+  done
   for i in 1 2 3 4 5 6; do
     expect_field "$tmp/slurm" "$i" status rated
     [ "$(cat "$tmp/slurm/individuals/$i/train-1/slurm-exit" 2>/dev/null)" = 0 ] || fail "individual $i: no exit file"
@@ -166,7 +171,8 @@ c.execute(\"UPDATE individuals SET executor_handle='' WHERE generation=1\"); c.c
     echo "$name ${handle#*_}" >"$tmp/run/individuals/$i/train-1/slurm-job"
   done
   "$rv" evolve --resume "$tmp/run" --plain >"$tmp/resume.log" 2>&1 || { fail "resume exited $?"; cat "$tmp/resume.log"; }
-  [ "$(arrays "$tmp/run" quick)" = 3 ] || fail "expected 3 job arrays (one per generation), found $(arrays "$tmp/run" quick)"
+  [ "$(arrays "$tmp/run" quick)" = 4 ] ||
+    fail "expected 4 job arrays (one per generation and the final re-evaluation), found $(arrays "$tmp/run" quick)"
   for i in $(seq 12); do expect_field "$tmp/run" "$i" train_dir "train-1$"; done
   unset REVOLVEC_FAKE_SLEEP_MS
   "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/local" "${small[@]}" --plain >"$tmp/local.log" 2>&1 ||
