@@ -28,37 +28,11 @@ using nlohmann::json;
 
 std::string fit(const std::optional<double>& f) { return f ? fmt::format("{:.4g}", *f) : "-"; }
 
-// The in-run best (the fitness selection used).
-std::optional<Individual> in_run_best(RunDb& db) {
-  std::optional<Individual> best;
-  for (Individual& i : db.all()) {
-    if (beats_best(i, best ? best->fitness : std::nullopt)) best = std::move(i);
-  }
-  return best;
-}
-
-// The run's best: by the final re-evaluation once it is complete, else in-run.
-std::optional<Individual> best_of(RunDb& db) {
-  std::optional<FinalEvaluation> f = final_evaluation(db);
-  if (f && f->complete && f->best != 0) return db.find(f->best);
-  return in_run_best(db);
-}
+std::optional<Individual> best_of(RunDb& db) { return run_best(db); }
 
 std::string interval_text(const MeanInterval& m) {
   if (m.n == 0) return "no fresh seed trained";
   return fmt::format("{:.4g} [90% {:.4g} to {:.4g}] over {} fresh seed{}", m.mean, m.lo, m.hi, m.n, m.n == 1 ? "" : "s");
-}
-
-json final_json(const FinalEvaluation& f) {
-  json rows = json::array();
-  for (const FinalScore& s : f.scores) {
-    rows.push_back({{"id", s.individual}, {"in_run_fitness", s.in_run ? json(*s.in_run) : json()},
-                    {"in_run_raw_fitness", s.in_run_raw ? json(*s.in_run_raw) : json()}, {"fitness", s.values},
-                    {"mean", s.values.empty() ? json() : json(s.fresh.mean)},
-                    {"lo", s.values.empty() ? json() : json(s.fresh.lo)},
-                    {"hi", s.values.empty() ? json() : json(s.fresh.hi)}, {"planned", s.planned}, {"failed", s.failed}});
-  }
-  return {{"complete", f.complete}, {"best", f.best ? json(f.best) : json()}, {"level", 0.9}, {"individuals", rows}};
 }
 
 // `runs show`: the final re-evaluation beside the in-run fitness.
@@ -164,7 +138,7 @@ int show(RunDb& db, const std::string& run, bool as_json) {
       j["individuals"].push_back(row);
     }
     std::optional<FinalEvaluation> f = final_evaluation(db);
-    j["final_evaluation"] = f ? final_json(*f) : json();
+    j["final_evaluation"] = f ? to_json(*f) : json();
     std::cout << j.dump(2) << "\n";
     return 0;
   }

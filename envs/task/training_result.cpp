@@ -72,6 +72,7 @@ std::string video_problem(const std::string& path) {
 
 json to_json(const TrainingResult& r) {
   json j = r.details.is_object() ? r.details : json::object();
+  j["version"] = kTrainingResultVersion;
   j["status"] = r.status;
   if (!r.error.empty()) j["error"] = r.error;
   j["task"] = r.task;
@@ -115,6 +116,17 @@ ResultCheck parse_as(const std::string& text, const std::string& dir, const std:
   }
   if (!j.is_object()) return failure(shown + " is not a JSON object");
   TrainingResult r;
+  if (j.contains("version")) {
+    if (!j["version"].is_number_integer() || j["version"].get<int64_t>() < 1) {
+      return failure(type_error("version", "a positive integer"));
+    }
+    if (j["version"].get<int64_t>() > kTrainingResultVersion) {
+      return failure(fmt::format("result.json is format version {}; this revolvec reads version {} and older "
+                                 "(update revolvec, or write version {})",
+                                 j["version"].get<int64_t>(), kTrainingResultVersion, kTrainingResultVersion));
+    }
+    r.version = static_cast<int>(j["version"].get<int64_t>());
+  }
   r.status = j.value("status", "");
   r.error = j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>() : "";
   if (r.status != "ok") {

@@ -22,7 +22,13 @@
 
 namespace rv::envs {
 
+// The format's version, written into every file. A reader takes files
+// without one (written before it was versioned) as version 1 and refuses a
+// newer version than its own with a message saying to update revolvec.
+inline constexpr int kTrainingResultVersion = 1;
+
 struct TrainingResult {
+  int version = kTrainingResultVersion;  // of the file's format
   std::string status = "ok";            // "ok", or "failed" with `error`
   std::string error;                    // why the training failed
   std::string task;                     // the task's name ("env" in files before tasks were folders)

@@ -53,14 +53,14 @@ json individual_json(const ReportIndividual& r) {
           {"llm_calls", i.llm_calls}, {"llm_tokens", i.llm_tokens}, {"diffs", diffs},
           {"stats", {{"steps", numbers(r.stat_steps)}, {"series", series(r.stat_means)}}},
           {"curve", {{"steps", numbers(r.curve_steps)}, {"series", series(r.curve)}}}, {"videos", videos},
-          {"judgements", judgements}, {"aspects", r.aspects}, {"gaps", r.gaps}};
+          {"judgements", judgements}, {"aspects", r.aspects}, {"seed_fitness", r.seed_fitness}, {"gaps", r.gaps}};
 }
 
 json overview_json(const ReportOverview& o) {
   return {{"run", o.run}, {"task", o.task}, {"strategy", o.strategy}, {"operator", o.op},
           {"feedback", o.feedback}, {"rating", o.rating}, {"generations", o.generations},
           {"individuals", o.individuals}, {"islands", o.islands}, {"seed", o.seed}, {"steps_per_training", o.steps_per_training},
-          {"trainings", o.trainings}, {"trained", o.trained}, {"failed", o.failed}, {"invalid", o.invalid},
+          {"trainings", o.trainings}, {"evaluation_trainings", o.evaluation_trainings}, {"trained", o.trained}, {"failed", o.failed}, {"invalid", o.invalid},
           {"environment_steps", o.environment_steps}, {"wall_seconds", o.wall_seconds}, {"state", o.state},
           {"best", o.best ? json(*o.best) : json()}, {"best_fitness", opt(o.best_fitness)},
           {"best_raw_fitness", opt(o.best_raw_fitness)}, {"llm_calls", o.llm_calls}, {"llm_failed", o.llm_failed},
@@ -86,7 +86,8 @@ json to_json(const RunReport& r) {
   for (const GenerationReport& g : r.generations) gens.push_back(generation_json(g));
   for (const ReportIndividual& i : r.individuals) inds.push_back(individual_json(i));
   return {{"overview", overview_json(r.overview)}, {"generations", gens}, {"individuals", inds},
-          {"ratings", ratings_json(r.ratings)}, {"gaps", r.gaps}};
+          {"ratings", ratings_json(r.ratings)}, {"gaps", r.gaps},
+          {"final_evaluation", r.final_evaluation ? to_json(*r.final_evaluation) : json()}};
 }
 
 }  // namespace rv::evo

@@ -206,13 +206,19 @@ ReportOverview overview(const std::string& run_dir, RunDb& db, const RunConfig& 
     o.failed += i.ind.status == Status::Failed;
     o.invalid += i.ind.status == Status::Invalid;
     o.wall_seconds += i.wall_seconds;
-    if (beats_best(i.ind, o.best_fitness)) {
-      o.best = i.ind.id;
-      o.best_fitness = i.ind.fitness;
-      o.best_raw_fitness = i.ind.raw_fitness;
-    }
   }
-  o.state = run_state(run_dir, db, c, o.best_fitness);
+  for (const Evaluation& e : db.evaluations()) {
+    o.trainings += e.attempts;
+    o.evaluation_trainings += e.attempts;
+    if (e.status == EvalStatus::Trained) o.environment_steps += c.training.steps;
+  }
+  if (std::optional<Individual> best = run_best(db)) {
+    o.best = best->id;
+    o.best_fitness = best->fitness;
+    o.best_raw_fitness = best->raw_fitness;
+  }
+  std::optional<Individual> lucky = in_run_best(db);
+  o.state = run_state(run_dir, db, c, lucky ? lucky->fitness : std::nullopt);
   for (const GenerationReport& g : r.generations) o.rates += g.rates;
   LlmUsage u = total_usage(db.llm_usage());
   o.llm_calls = u.calls;
@@ -256,6 +262,8 @@ RunReport read_report(const std::string& run_dir) {
     r.generations.push_back(generation_report(db, g, r.individuals, g > 0 ? &r.generations.back() : nullptr));
   }
   r.overview = overview(run_dir, db, c, r);
+  r.final_evaluation = final_evaluation(db);
+  for (ReportIndividual& i : r.individuals) i.seed_fitness = seed_fitness(db, i.ind);
   if (c.feedback.mode != FeedbackMode::Auto) {
     std::vector<Comparison> all = comparisons(db);
     r.ratings = rating_rounds(db, all, c.feedback.rating);

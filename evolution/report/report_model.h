@@ -61,6 +61,7 @@ struct ReportIndividual {
   std::vector<ReportVideo> videos;
   std::vector<Judgement> judgements;  // human runs
   std::map<std::string, double> aspects;
+  std::vector<double> seed_fitness;   // its own training's fitness, then its further seeds' (training.seeds_per_individual)
   double wall_seconds = 0;            // the training's own
   std::vector<std::string> gaps;      // what is missing, in sentences
 };
@@ -95,7 +96,8 @@ struct ReportOverview {
   uint64_t seed = 0;
   int64_t steps_per_training = 0;
   int trainings = 0, trained = 0, failed = 0, invalid = 0;
-  int64_t environment_steps = 0;
+  int evaluation_trainings = 0;  // of `trainings`: further fitness seeds and the final re-evaluation
+  int64_t environment_steps = 0; // every trained training's, those included
   double wall_seconds = 0;     // trainings' own wall times, summed
   std::string state;           // "finished", "running" (the lock's holder is alive) or "stopped"
   std::optional<int64_t> best;  // id
@@ -110,6 +112,7 @@ struct RunReport {
   std::vector<GenerationReport> generations;
   std::vector<ReportIndividual> individuals;  // in id order
   std::vector<RatingRound> ratings;
+  std::optional<FinalEvaluation> final_evaluation;  // run.final_top_k, once started
   std::vector<std::string> gaps;  // run-wide ones (no ratings in a rated mode, ...)
 };
 

@@ -26,17 +26,25 @@ TrainingJob evaluation_job(const RunConfig& c, const RunDir& dir, const std::str
           c.training.timeout_seconds, e.id};
 }
 
+namespace {
+
+Evaluation new_row(int64_t individual, EvalPurpose purpose, int replica, uint64_t seed) {
+  Evaluation e;
+  e.individual = individual;
+  e.purpose = purpose;
+  e.replica = replica;
+  e.seed = seed;
+  return e;
+}
+
+}  // namespace
+
 void EvolutionLoop::add_seed_rows(int g) {
   if (c_.training.seeds_per_individual <= 1) return;
   for (const Individual& ind : db_.generation(g)) {
     if (ind.status == Status::Invalid || ind.status == Status::Failed) continue;
     for (int r = 1; r < c_.training.seeds_per_individual; ++r) {
-      Evaluation e;
-      e.individual = ind.id;
-      e.purpose = EvalPurpose::Seed;
-      e.replica = r;
-      e.seed = replica_seed(c_.run.seed, ind.generation, ind.slot, r);
-      db_.add_evaluation(e);
+      db_.add_evaluation(new_row(ind.id, EvalPurpose::Seed, r, replica_seed(c_.run.seed, ind.generation, ind.slot, r)));
     }
   }
 }
@@ -172,12 +180,7 @@ bool EvolutionLoop::reevaluate() {
   for (const Individual& ind : rated) {
     ids.push_back(ind.id);
     for (int r = 0; r < c_.run.final_evaluation_seeds; ++r) {
-      Evaluation e;
-      e.individual = ind.id;
-      e.purpose = EvalPurpose::Final;
-      e.replica = r;
-      e.seed = final_seed(c_.run.seed, ind.generation, ind.slot, r);
-      db_.add_evaluation(e);
+      db_.add_evaluation(new_row(ind.id, EvalPurpose::Final, r, final_seed(c_.run.seed, ind.generation, ind.slot, r)));
     }
   }
   report();

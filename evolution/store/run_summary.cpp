@@ -59,6 +59,34 @@ std::optional<FinalEvaluation> final_evaluation(const RunDb& db) {
   return f;
 }
 
+std::optional<Individual> in_run_best(const RunDb& db) {
+  std::optional<Individual> best;
+  for (Individual& i : db.all()) {
+    if (beats_best(i, best ? best->fitness : std::nullopt)) best = std::move(i);
+  }
+  return best;
+}
+
+std::optional<Individual> run_best(const RunDb& db) {
+  std::optional<FinalEvaluation> f = final_evaluation(db);
+  if (f && f->complete && f->best != 0) return db.find(f->best);
+  return in_run_best(db);
+}
+
+nlohmann::json to_json(const FinalEvaluation& f) {
+  using nlohmann::json;
+  auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(); };
+  json rows = json::array();
+  for (const FinalScore& s : f.scores) {
+    bool any = !s.values.empty();
+    rows.push_back({{"id", s.individual}, {"in_run_fitness", opt(s.in_run)}, {"in_run_raw_fitness", opt(s.in_run_raw)},
+                    {"fitness", s.values}, {"mean", any ? json(s.fresh.mean) : json()},
+                    {"lo", any ? json(s.fresh.lo) : json()}, {"hi", any ? json(s.fresh.hi) : json()},
+                    {"planned", s.planned}, {"failed", s.failed}});
+  }
+  return {{"complete", f.complete}, {"best", f.best ? json(f.best) : json()}, {"level", 0.9}, {"individuals", rows}};
+}
+
 CompileRates& CompileRates::operator+=(const CompileRates& other) {
   proposals += other.proposals;
   first_try += other.first_try;

@@ -5,6 +5,7 @@
 // seeds spread over, and what the final re-evaluation found.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -55,5 +56,12 @@ struct FinalEvaluation {
 // The final re-evaluation as the run database holds it; nullopt when the
 // run has none (not reached yet, or run.final_top_k = 0).
 std::optional<FinalEvaluation> final_evaluation(const RunDb& db);
+// The run's best: by the final re-evaluation once it is complete, else
+// the in-run best (beats_best over every individual).
+std::optional<Individual> in_run_best(const RunDb& db);
+std::optional<Individual> run_best(const RunDb& db);
+
+// Its JSON, as `runs show --json` and the report carry it.
+nlohmann::json to_json(const FinalEvaluation& f);
 
 }  // namespace rv::evo

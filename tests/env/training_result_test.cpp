@@ -49,6 +49,22 @@ TEST_CASE("training result: the reader gets back what the writer wrote") {
   CHECK(r.policy == (d / "policy.pt").string());
   CHECK(r.details["algorithm"] == "random search");
   CHECK(r.details["env"] == "cart");  // what older readers look for
+  CHECK(r.details["version"] == kTrainingResultVersion);
+  CHECK(r.version == kTrainingResultVersion);
+}
+
+TEST_CASE("training result: a file without a version is version 1; a newer one is refused") {
+  nlohmann::json j = to_json(sample());
+  j.erase("version");
+  ResultCheck old = parse_training_result(j.dump(), "/tmp");
+  REQUIRE_MESSAGE(old.result, old.error);
+  CHECK(old.result->version == 1);
+  j["version"] = kTrainingResultVersion + 1;
+  ResultCheck newer = parse_training_result(j.dump(), "/tmp");
+  CHECK_FALSE(newer.result);
+  CHECK(newer.error.find("this revolvec reads version 1 and older") != std::string::npos);
+  j["version"] = 0;
+  CHECK(parse_training_result(j.dump(), "/tmp").error.find("`version` must be a positive integer") != std::string::npos);
 }
 
 TEST_CASE("training result: a NaN fitness, another task, a failure and a fake video are refused") {

@@ -29,6 +29,10 @@ elif mode == "no_fitness":
     write({k: v for k, v in good.items() if k != "fitness"})
 elif mode == "wrong_seed":
     write(dict(good, seed=seed + 1))
+elif mode == "future_version":
+    write(dict(good, version=2))
+elif mode == "bad_version":
+    write(dict(good, version="one"))
 elif mode == "bad_video":
     video("video_0.webm", b"<html>not a video</html>")
     write(dict(good, videos=["video_0.webm"]))
@@ -36,6 +40,6 @@ elif mode == "missing_video":
     write(dict(good, videos=["video_0.webm"]))
 elif mode == "video":
     video("video_0.webm", bytes([0x1A, 0x45, 0xDF, 0xA3]) + b"\x00" * 60)
-    write(dict(good, videos=["video_0.webm"]))
+    write(dict(good, videos=["video_0.webm"], version=1))
 else:
     sys.exit(f"contract_breaker: unknown mode {mode}")

@@ -58,7 +58,9 @@ TEST_CASE("external task: a trainer that breaks the contract fails its individua
   for (const Case& k : {Case{"no_result", "no result file"}, Case{"malformed", "is not valid JSON"},
                         Case{"no_fitness", "`fitness` must be a finite number"},
                         Case{"wrong_seed", "expected 1600 and"}, Case{"bad_video", "is not a video"},
-                        Case{"missing_video", "which does not exist"}}) {
+                        Case{"missing_video", "which does not exist"},
+                        Case{"future_version", "format version 2; this revolvec reads version 1 and older"},
+                        Case{"bad_version", "`version` must be a positive integer"}}) {
     CAPTURE(k.mode);
     RunConfig c = cart_run({"/usr/bin/python3", kSource + "/tests/evolution/contract_breaker.py", k.mode, "{out}",
                             "{seed}", "{steps}", "cart"},

@@ -87,6 +87,29 @@ TEST_CASE("report model: generations, best so far, steps and the best individual
   CHECK(*r.generations.back().overall.best_so_far == best);
 }
 
+TEST_CASE("report model: fitness seeds and the final re-evaluation, counted and shown, the best named by it") {
+  std::string d = temp_dir("report_seeds");
+  RunConfig c = fake_run_config("loop", 2, 3);
+  c.training.command.push_back("--seed-noise");
+  c.training.command.push_back("0.2");
+  c.training.seeds_per_individual = 2;
+  c.run.final_top_k = 2;
+  c.run.final_evaluation_seeds = 3;
+  REQUIRE(evolve(c, d) == LoopEnd::Finished);
+  RunReport r = read_report(d);
+  CHECK(r.overview.evaluation_trainings == 6 + 2 * 3);  // one further seed each, then 2 x 3 fresh
+  CHECK(r.overview.trainings == 6 + 6 + 6);
+  CHECK(r.overview.environment_steps == 18 * 1000);
+  for (const ReportIndividual& i : r.individuals) CHECK(i.seed_fitness.size() == 2);
+  REQUIRE(r.final_evaluation);
+  CHECK(r.final_evaluation->complete);
+  REQUIRE(r.overview.best);
+  CHECK(*r.overview.best == r.final_evaluation->best);  // as `runs best` names it
+  nlohmann::json j = to_json(r);
+  CHECK(j["final_evaluation"]["individuals"].size() == 2);
+  CHECK(j["individuals"][0]["seed_fitness"].size() == 2);
+}
+
 TEST_CASE("report model: each individual carries its diffs, statistics and curve") {
   RunReport r = read_report(auto_run());
   for (const ReportIndividual& i : r.individuals) {

@@ -69,8 +69,9 @@
       ["configured", "N=" + ov.generations + " generations, K=" + ov.individuals + " per generation, I=" +
         ov.islands + " islands, " + ov.steps_per_training + " steps per training"],
       ["generations reached", String(data.generations.length)],
-      ["trainings", ov.trainings + " started; " + ov.trained + " trained, " + ov.failed + " failed, " + ov.invalid +
-        " invalid programs"],
+      ["trainings", ov.trainings + " started" + (ov.evaluation_trainings > 0 ? " (" + ov.evaluation_trainings +
+        " of them further seeds and re-evaluations)" : "") + "; " + ov.trained + " individuals trained, " + ov.failed +
+        " failed, " + ov.invalid + " invalid programs"],
       ["environment steps", String(ov.environment_steps)],
       ["training wall time", fmt(ov.wall_seconds, 3) + " s (summed over trainings)"],
     ];
@@ -79,6 +80,14 @@
         (ov.best_raw_fitness !== null && ov.best_raw_fitness !== ov.best_fitness ?
           " (automatic fitness " + fmt(ov.best_raw_fitness, 6) + ")" : "")]);
     } else rows.push(["best individual", "none yet: no individual has a fitness"]);
+    const fin = data.final_evaluation;
+    if (fin) {
+      const text = fin.individuals.map(r => "#" + r.id + ": " + (r.mean === null ? "no fresh seed trained" :
+        fmt(r.mean, 4) + " [90% " + fmt(r.lo, 4) + " to " + fmt(r.hi, 4) + "] over " + r.fitness.length +
+        " fresh seeds") + ", in-run " + fmt(r.in_run_fitness, 4)).join("; ");
+      rows.push(["final re-evaluation", (fin.complete ? "" : "not complete yet: ") + text +
+        (fin.complete && fin.best !== null ? " (the best individual is named by it)" : "")]);
+    }
     if (ov.llm_calls > 0) {
       rows.push(["LLM", ov.llm_calls + " calls (" + ov.llm_failed + " failed), " + ov.llm_tokens + " tokens, cost " +
         ov.llm_cost.toFixed(4)]);
@@ -280,7 +289,9 @@
       for (const p of ind.parents) facts.appendChild(el("a", { class: "parent", href: "#individual-" + p }, "#" + p + " "));
     }
     facts.appendChild(document.createTextNode((ind.note ? " " + ind.note : "") + (ind.selected === null ? "" :
-      ind.selected ? " · joined its island" : " · not selected") + (ind.steps ? " · " + ind.steps + " steps" : "")));
+      ind.selected ? " · joined its island" : " · not selected") + (ind.steps ? " · " + ind.steps + " steps" : "") +
+      (ind.seed_fitness.length > 1 ? " · fitness on its " + ind.seed_fitness.length + " seeds: " +
+        ind.seed_fitness.map(v => fmt(v, 4)).join(", ") : "")));
     if (ind.gaps.length) {
       const ul = sec.appendChild(el("ul", { class: "gaps" }));
       for (const g of ind.gaps) ul.appendChild(el("li", {}, g));

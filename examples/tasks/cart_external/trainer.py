@@ -120,7 +120,7 @@ def main():
         task = tomllib.load(f)
     name, max_steps = task["task"]["name"], task["episode"]["max_steps"]
     started = time.monotonic()
-    result = {"task": name, "steps": args.steps, "seed": args.seed}
+    result = {"version": 1, "task": name, "steps": args.steps, "seed": args.seed}
     try:
         theta, stats, iterations = train(args, name, max_steps)
         rng = np.random.default_rng(args.seed + 1)
