@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <thread>
 
 #include "envs/task/training_result.h"
 #include "evolution/run/run_dir.h"
@@ -164,4 +165,38 @@ TEST_CASE("seeds: a seed row that fails is retried in a fresh directory, then fa
   CHECK(db2.all().front().status == Status::Failed);  // its own training is flaky too
   std::optional<FinalEvaluation> f = final_evaluation(db2);
   CHECK(!f);  // nothing rated, nothing re-evaluated
+}
+
+TEST_CASE("seeds: a loop stopped during the final re-evaluation resumes it and ends as an uninterrupted run") {
+  RunConfig c = noisy_config(2, 3, 0.1);
+  c.run.final_top_k = 2;
+  c.run.final_evaluation_seeds = 3;
+  c.training.slots = 1;
+  std::string reference = temp_dir("seeds_stop_reference");
+  REQUIRE(evolve(c, reference) == LoopEnd::Finished);
+  std::string dir = temp_dir("seeds_stop");
+  setenv("REVOLVEC_FAKE_SLEEP_MS", "150", 1);  // each training takes long enough to be caught
+  struct Unset {
+    ~Unset() { unsetenv("REVOLVEC_FAKE_SLEEP_MS"); }
+  } unset;
+  std::atomic<bool> stop{false};
+  std::thread watcher([&] {  // stops the loop once the re-evaluation has started
+    for (int k = 0; k < 3000 && !stop; ++k) {
+      for (const auto& d : std::filesystem::recursive_directory_iterator(dir)) {
+        if (d.path().filename() == "final-0-1") stop = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  LoopEnd first = evolve(c, dir, &stop);
+  stop = true;
+  watcher.join();
+  REQUIRE(first == LoopEnd::Stopped);
+  RunDb db = RunDb::open(RunDir(dir).db_path());
+  CHECK(!final_evaluation(db)->complete);
+  REQUIRE(evolve(c, dir) == LoopEnd::Finished);
+  CHECK(dump(dir) == dump(reference));
+  RunDb after = RunDb::open(RunDir(dir).db_path());
+  CHECK(final_evaluation(after)->complete);
+  CHECK(final_evaluation(after)->best == final_evaluation(RunDb::open(RunDir(reference).db_path()))->best);
 }
