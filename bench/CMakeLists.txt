@@ -2,6 +2,10 @@
 add_executable(bench_frontend bench_frontend.cpp)
 target_link_libraries(bench_frontend PRIVATE rv_compiler rv_envs)
 
+add_executable(bench_relabel bench_relabel.cpp)
+target_link_libraries(bench_relabel PRIVATE rv_environments rv_runtime)
+revolvec_warnings(bench_relabel)
+
 add_executable(bench_reward bench_reward.cpp handwritten_rewards.cpp handwritten_batch.cpp mvec_floor.cpp)
 target_link_libraries(bench_reward PRIVATE rv_compiler rv_envs rv_environments rv_runtime nlohmann_json::nlohmann_json)
 target_include_directories(bench_reward PRIVATE "${PROJECT_SOURCE_DIR}")
