@@ -128,7 +128,8 @@ void prepare_executor(Executor& exec, const std::string& root) {
 }
 
 // --dry-run: the first generation's trainings as the executor would start
-// them (individuals 1..K, each proposal assumed to check on its first try).
+// them (individuals 1..K, each proposal assumed to check on its first try,
+// each on its training.seeds_per_individual seeds), and the run's budget.
 int dry_run(const EvolveArgs& args) {
   RunConfig c = load_config(*args.config, args.set);
   validate(c);
@@ -139,10 +140,24 @@ int dry_run(const EvolveArgs& args) {
     ind.id = slot + 1;
     ind.slot = slot;
     jobs.push_back(training_job(c, dir, self_path(), ind, 1));
+    for (int r = 1; r < c.training.seeds_per_individual; ++r) {
+      Evaluation e;
+      e.individual = ind.id;
+      e.replica = r;
+      e.seed = replica_seed(c.run.seed, 0, slot, r);
+      e.dir = dir.evaluation_dir(ind.id, eval_purpose_name(EvalPurpose::Seed), r, 1);
+      jobs.push_back(evaluation_job(c, dir, self_path(), ind, e));
+    }
   }
   std::unique_ptr<Executor> exec = make_executor(c, dir.root(), self_path());
   fmt::print("# revolvec evolve --dry-run: generation 0 of run {} ({} executor); nothing was created or submitted\n{}",
              dir.root(), exec->name(), exec->dry_run(jobs));
+  int64_t in_run = int64_t{c.run.generations} * c.run.individuals * c.training.seeds_per_individual;
+  int64_t final = c.run.final_evaluation_seeds > 0 ? int64_t{c.run.final_top_k} * c.run.final_evaluation_seeds : 0;
+  fmt::print("# the whole run, at most: {} generations x {} individuals x {} seed(s) = {} trainings, then {} x {} = {} "
+             "for the final re-evaluation; {} environment steps (retries not counted)\n",
+             c.run.generations, c.run.individuals, c.training.seeds_per_individual, in_run, c.run.final_top_k,
+             c.run.final_evaluation_seeds, final, (in_run + final) * c.training.steps);
   return 0;
 }
 

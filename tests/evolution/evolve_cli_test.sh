@@ -23,6 +23,11 @@ expect 0 '#SBATCH --array=0-2' -- "$rv" evolve examples/presets/quick.toml --run
 expect 0 '#SBATCH --partition=gpu' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run \
   --set executor.kind=slurm --set executor.partition=gpu
 expect 0 "individuals/6/train-1/train.log" -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run
+# With two seeds each, every individual's second seed is listed too, and the budget counts them.
+expect 0 "individuals/6/seed-1-1/train.log" -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run \
+  --set training.seeds_per_individual=2
+expect 0 "x 2 seed(s) = 48 trainings, then 2 x 3 = 6 for the final re-evaluation; 1080000 environment steps" -- \
+  "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" --dry-run --set training.seeds_per_individual=2
 expect 2 '--dry-run previews a new run' -- "$rv" evolve --resume "$tmp/dry" --dry-run
 expect 2 'executor.time_limit. must be a Slurm time' -- "$rv" evolve examples/presets/quick.toml --run-dir "$tmp/dry" \
   --dry-run --set executor.time_limit=soon
