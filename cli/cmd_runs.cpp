@@ -161,7 +161,7 @@ int show(RunDb& db, const std::string& run, bool as_json) {
     if (i.status == Status::Failed) fmt::print("       error: {}\n", i.error.substr(0, i.error.find('\n')));
     std::vector<double> seeds = seed_fitness(db, i);
     if (seeds.size() > 1) {
-      MeanInterval m = bootstrap_mean(seeds, 0.9, static_cast<uint64_t>(i.id));
+      MeanInterval m = bootstrap_mean(seeds, 0.9, 0, 0);  // mean and sd only: no resampling
       fmt::print("       seeds: {:.4g} (mean {:.4g}, sd {:.3g})\n", fmt::join(seeds, " "), m.mean, m.sd);
     }
   }

@@ -131,7 +131,6 @@ class Rng {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
     return z ^ (z >> 31);
   }
-  static uint64_t splitmix(uint64_t&& x) { return splitmix(x); }
 
   uint64_t s_[4];
   double spare_ = 0;

@@ -5,8 +5,8 @@
 // With n values the interval is the central `level` share of the means of
 // `resamples` resamples drawn with replacement, from a generator seeded by
 // `seed`, so the same values give the same interval everywhere. With one
-// value (or all equal) the interval is that value; with none, everything
-// is NaN. A bootstrap over five seeds is rough (it cannot be wider than the
+// value, all values equal, or resamples < 2 (mean and sd only) the interval
+// is the mean; with none, everything is NaN. A bootstrap over five seeds is rough (it cannot be wider than the
 // values' range); it is what the seeds support, and says so by its width.
 #pragma once
 

@@ -149,7 +149,7 @@ void EvolutionLoop::average_seeds(int g) {
     if (ind.status != Status::Trained) continue;
     std::vector<double> values = seed_fitness(db_, ind);
     if (values.empty()) continue;
-    MeanInterval m = bootstrap_mean(values, 0.9, static_cast<uint64_t>(ind.id));
+    MeanInterval m = bootstrap_mean(values, 0.9, 0, 0);  // mean and sd only: no resampling
     if (ind.raw_fitness && *ind.raw_fitness == m.mean) continue;
     ind.raw_fitness = m.mean;
     db_.db().transaction([&] {

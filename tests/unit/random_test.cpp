@@ -51,8 +51,10 @@ TEST_CASE("random: below and between are uniform and in range") {
     REQUIRE(v <= 3);
   }
   CHECK(r.between(5, 5) == 5);
-  int64_t whole = r.between(INT64_MIN, INT64_MAX);  // the full range does not overflow
-  CHECK((whole >= INT64_MIN && whole <= INT64_MAX));
+  int negative = 0;  // the full range does not overflow: about half its draws are negative
+  for (int k = 0; k < 1000; ++k) negative += r.between(INT64_MIN, INT64_MAX) < 0;
+  CHECK(negative > 400);
+  CHECK(negative < 600);
 }
 
 TEST_CASE("random: uniform, chance and normal have their moments") {
