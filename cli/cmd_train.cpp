@@ -60,6 +60,7 @@ int run_train(const TrainArgs& args) {
   if (args.steps) config.steps = *args.steps;
   if (args.seed) config.seed = *args.seed;
   if (args.threads) config.threads = *args.threads;
+  config.warm_from = args.warm_from;
   FrontendOptions options;
   // --task NAME|DIR (or --env): the program is checked against that task
   const SchemaLibrary* schemas = task_schemas_or_report(

@@ -66,6 +66,7 @@ struct TrainArgs {
   std::optional<uint64_t> steps, seed;
   std::optional<int> threads;
   std::vector<std::string> set;  // key=value overrides (rl/train_config.h)
+  std::vector<std::string> warm_from;  // parents' training directories (warm start)
 };
 int run_train(const TrainArgs& args);
 void print_train_keys();  // --help-config

@@ -122,6 +122,9 @@ Subcommand add_train(CLI::App& app) {
   // One value per --set, so `--set a=b reward.rv` leaves the file to the positional.
   cmd->add_option("--set", args->set, "Override a setting: key=value (e.g. sac.batch_size=64; repeatable)")
       ->allow_extra_args(false);
+  cmd->add_option("--warm-from", args->warm_from,
+                  "A parent training's directory to warm-start from (with --set warm_start.mode=replay; repeatable)")
+      ->allow_extra_args(false);
   cmd->add_flag_callback(
       "--help-config", [] { rv::cli::print_train_keys(); throw CLI::Success(); },
       "List every setting with its default and meaning");

@@ -29,11 +29,22 @@ class Agent {
   // One environment step's worth of learning; `progress` in [0, 1].
   virtual bool train(double progress, Rng& rng) = 0;
   virtual std::size_t updates() const = 0;
+  virtual std::size_t replay_capacity() const = 0;
   // The latest learner statistics as (name, value) pairs, for the curve.
   virtual std::vector<std::pair<std::string, double>> stats() const = 0;
   virtual void save_policy(const std::string& path) const = 0;
   virtual void save_checkpoint(const std::string& dir) const = 0;
   virtual void load_checkpoint(const std::string& dir) = 0;
+  // Warm start (docs/evolution.md, "Warm-started children"). `inherit`:
+  // the replay now holds `transitions` inherited ones, so learning may
+  // start at once. `refit`: `updates` value-function updates on the replay
+  // before any policy update (SAC: the critics alone; DQN: the Q-networks,
+  // which are its policy). Returns the updates run.
+  virtual void inherit(std::size_t transitions) = 0;
+  virtual std::size_t refit(std::size_t updates, Rng& rng) = 0;
+  // The networks alone, without optimiser state or replay.
+  virtual void save_weights(const std::string& dir) const = 0;
+  virtual void load_weights(const std::string& dir) = 0;
   // Scalars outside the networks that a checkpoint must carry (DQN's epsilon).
   virtual std::vector<double> extra_state() const { return {}; }
   virtual void set_extra_state(const std::vector<double>&) {}

@@ -263,6 +263,36 @@ bool Dqn::train(double progress, Rng& rng) {
 
 void Dqn::save_policy(const std::string& path) const { save_to_file(impl_->a, path); }
 
+std::size_t Dqn::refit(std::size_t updates, Rng& rng) {
+  Impl& m = *impl_;
+  if (buffer_size() < m.cfg.batch_size) return 0;
+  for (std::size_t k = 0; k < updates; ++k) stats_ = m.update(m.cfg.per_beta_start, rng, ++updates_);
+  stats_.epsilon = epsilon_;
+  return updates;
+}
+
+void Dqn::inherit(std::size_t transitions) {
+  if (transitions > 0) steps_ = std::max(steps_, impl_->cfg.learning_starts);
+}
+
+void Dqn::save_weights(const std::string& dir) const {
+  const Impl& m = *impl_;
+  std::filesystem::create_directories(dir);
+  save_to_file(m.a, dir + "/a.pt");
+  save_to_file(m.b, dir + "/b.pt");
+  save_to_file(m.a_target, dir + "/a_target.pt");
+  save_to_file(m.b_target, dir + "/b_target.pt");
+}
+
+void Dqn::load_weights(const std::string& dir) {
+  Impl& m = *impl_;
+  torch::load(m.a, dir + "/a.pt");
+  torch::load(m.b, dir + "/b.pt");
+  torch::load(m.a_target, dir + "/a_target.pt");
+  torch::load(m.b_target, dir + "/b_target.pt");
+  m.rebuild_views();
+}
+
 void Dqn::save_checkpoint(const std::string& dir) const {
   const Impl& m = *impl_;
   std::filesystem::create_directories(dir);

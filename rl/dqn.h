@@ -69,6 +69,16 @@ class Dqn {
   std::size_t buffer_size() const;
 
   void save_policy(const std::string& path) const;
+  // A warm start's re-fit: `updates` updates of both networks on the replay
+  // as it is, before the first action. Returns the updates run (0 while the
+  // replay holds less than a batch).
+  std::size_t refit(std::size_t updates, Rng& rng);
+  // The replay was filled with `transitions` inherited ones: updates start
+  // at once instead of after learning_starts steps of this training.
+  void inherit(std::size_t transitions);
+  // The four networks alone (no optimiser, no replay), for a child.
+  void save_weights(const std::string& dir) const;
+  void load_weights(const std::string& dir);
   void save_checkpoint(const std::string& dir) const;
   void load_checkpoint(const std::string& dir);
   // For checkpoints of the trainer.

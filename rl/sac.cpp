@@ -129,13 +129,15 @@ struct Sac::Impl {
     opt.step();
   }
 
-  SacStats update(Rng& rng, std::size_t count) {
+  // `actor`: false re-fits the critics alone (a warm start's new reward),
+  // leaving the actor and the temperature as they are.
+  SacStats update(Rng& rng, std::size_t count, bool actor = true) {
     sample_batch(rng);
     SacStats s;
     // 1. Temperature: move the policy's entropy towards the target.
     auto [a_pi, log_pi] = sample(obs, noise);
     torch::Tensor alpha = log_alpha.detach().exp();
-    if (cfg.auto_alpha) {
+    if (cfg.auto_alpha && actor) {
       torch::Tensor alpha_loss = -(log_alpha * (log_pi + cfg.target_entropy).detach()).mean();
       step(*alpha_opt, alpha_loss);
       s.alpha_loss = alpha_loss.item<double>();
@@ -155,6 +157,13 @@ struct Sac::Impl {
     s.critic_loss = critic_loss.item<double>();
     check_finite(s.critic_loss, "SAC: the critic loss", count);
     step(*critic_opt, critic_loss);
+    if (!actor) {
+      polyak(*q1, *q1_target, cfg.tau);
+      polyak(*q2, *q2_target, cfg.tau);
+      s.alpha = alpha.item<double>();
+      s.q_mean = q1_now.mean().item<double>();
+      return s;
+    }
     // 3. Actor: maximise the clipped value minus the entropy cost.
     torch::Tensor actor_loss = (alpha * log_pi - min_q(q1, q2, obs, a_pi)).mean();
     s.actor_loss = actor_loss.item<double>();
@@ -225,6 +234,40 @@ bool Sac::train(Rng& rng) {
 }
 
 void Sac::save_policy(const std::string& path) const { save_to_file(impl_->actor, path); }
+
+std::size_t Sac::refit_critics(std::size_t updates, Rng& rng) {
+  Impl& m = *impl_;
+  if (m.buffer.size() < m.cfg.batch_size) return 0;
+  for (std::size_t k = 0; k < updates; ++k) stats_ = m.update(rng, ++updates_, false);
+  return updates;
+}
+
+void Sac::save_weights(const std::string& dir) const {
+  const Impl& m = *impl_;
+  std::filesystem::create_directories(dir);
+  save_to_file(m.actor, dir + "/actor.pt");
+  save_to_file(m.q1, dir + "/q1.pt");
+  save_to_file(m.q2, dir + "/q2.pt");
+  save_to_file(m.q1_target, dir + "/q1_target.pt");
+  save_to_file(m.q2_target, dir + "/q2_target.pt");
+  save_to_file(m.log_alpha, dir + "/log_alpha.pt");
+}
+
+void Sac::load_weights(const std::string& dir) {
+  Impl& m = *impl_;
+  torch::load(m.actor, dir + "/actor.pt");
+  torch::load(m.q1, dir + "/q1.pt");
+  torch::load(m.q2, dir + "/q2.pt");
+  torch::load(m.q1_target, dir + "/q1_target.pt");
+  torch::load(m.q2_target, dir + "/q2_target.pt");
+  torch::Tensor alpha;
+  torch::load(alpha, dir + "/log_alpha.pt");
+  {
+    torch::NoGradGuard no_grad;
+    m.log_alpha.copy_(alpha);
+  }
+  m.rebuild_views();
+}
 
 void Sac::save_checkpoint(const std::string& dir) const {
   const Impl& m = *impl_;

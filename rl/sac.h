@@ -64,6 +64,15 @@ class Sac {
   void set_updates(std::size_t n) { updates_ = n; }  // when resuming
   std::size_t buffer_size() const;
 
+  // A warm start's re-fit: `updates` gradient steps of the critics (and
+  // their targets) on the replay as it is, the actor and the temperature
+  // untouched. Returns the steps taken (0 while the replay holds less than
+  // a batch).
+  std::size_t refit_critics(std::size_t updates, Rng& rng);
+  // The networks and the temperature alone (no optimiser, no replay): what
+  // a child starting from this learner's weights loads.
+  void save_weights(const std::string& dir) const;
+  void load_weights(const std::string& dir);
   // Policy only (torch::save of the actor), for evaluation and the result.
   void save_policy(const std::string& path) const;
   // Everything needed to resume: networks, targets, optimisers, temperature,

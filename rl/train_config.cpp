@@ -67,14 +67,38 @@ std::vector<KeySpec> dqn_keys() {
   };
 }
 
+std::vector<KeySpec> warm_start_keys() {
+  return {
+      choice<C>(FIELD(warm_start.mode),
+                {{warm_start_name(WarmStart::None), WarmStart::None},
+                 {warm_start_name(WarmStart::Replay), WarmStart::Replay},
+                 {warm_start_name(WarmStart::ReplayWeights), WarmStart::ReplayWeights}},
+                "what this training starts from: none, the parents' relabelled replay, or that and their networks"),
+      integer<C>(FIELD(warm_start.refit_updates), 0, kBig,
+                 "replay+weights: value updates on the relabelled replay before any policy update"),
+      integer<C>(FIELD(warm_start.keep_bytes), 0, kBig,
+                 "keep the newest transitions up to this size for children (transitions.bin; 0: none)"),
+      boolean<C>(FIELD(warm_start.keep_weights), "keep the networks for children (weights/)"),
+  };
+}
+
 #undef FIELD
 
 }  // namespace
 
+const char* warm_start_name(WarmStart w) {
+  switch (w) {
+    case WarmStart::None: return "none";
+    case WarmStart::Replay: return "replay";
+    case WarmStart::ReplayWeights: return "replay+weights";
+  }
+  return "?";
+}
+
 const Table<TrainConfig>& train_config_table() {
   static const Table<TrainConfig> table = [] {
     std::vector<KeySpec> keys;
-    for (auto part : {run_keys, sac_keys, dqn_keys}) {
+    for (auto part : {run_keys, sac_keys, dqn_keys, warm_start_keys}) {
       for (KeySpec& k : part()) keys.push_back(std::move(k));
     }
     return Table<TrainConfig>(std::move(keys));

@@ -17,6 +17,22 @@
 
 namespace rv::rl {
 
+// Starting from a parent training's experience instead of from nothing
+// (docs/evolution.md, "Warm-started children").
+enum class WarmStart {
+  None,           // a cold start, as in the paper
+  Replay,         // the parents' transitions, relabelled with this program, fill the replay
+  ReplayWeights,  // and the learner starts from the first parent's networks, its value re-fitted first
+};
+const char* warm_start_name(WarmStart w);
+
+struct WarmStartConfig {
+  WarmStart mode = WarmStart::None;  // what this training starts from (the parents are --warm-from DIR)
+  uint64_t refit_updates = 1000;     // replay+weights: value updates on the relabelled replay before any policy update
+  uint64_t keep_bytes = 0;           // at the end, keep the newest transitions up to this size for children (0: none)
+  bool keep_weights = false;         // at the end, keep the networks for children
+};
+
 struct TrainConfig {
   std::string env;                  // environment; empty: the one the program names
   uint64_t steps = 100'000;         // environment steps of training
@@ -30,6 +46,8 @@ struct TrainConfig {
   NonFiniteOptions nonfinite;       // what a NaN or infinite reward becomes
   SacConfig sac;                    // for Box action spaces
   DqnConfig dqn;                    // for Discrete action spaces
+  WarmStartConfig warm_start;       // inheriting a parent's experience, and keeping it for children
+  std::vector<std::string> warm_from;  // the parents' training directories (--warm-from; not a key)
 };
 
 using ConfigError = config::ConfigError;

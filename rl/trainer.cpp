@@ -9,6 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "envs/core/trajectory.h"
@@ -16,6 +17,8 @@
 #include "envs/task/fitness_meter.h"
 #include "envs/task/training_result.h"
 #include "rl/agent.h"
+#include "rl/relabel.h"
+#include "rl/warm_start.h"
 #include "runtime/reward_evaluator.h"
 
 namespace rv::rl {
@@ -73,6 +76,19 @@ class Run {
     }
     set_torch_threads(c.threads);
     agent_ = make_agent(env_->action_space(), env_->observation_size(), c.sac, c.dqn, c.seed);
+    if (c.warm_start.mode == WarmStart::None && !c.warm_from.empty()) {
+      throw std::runtime_error("--warm-from needs warm_start.mode = replay or replay+weights");
+    }
+    if (c.warm_start.mode != WarmStart::None && c.warm_from.empty()) {
+      throw std::runtime_error(std::string("warm_start.mode = ") + warm_start_name(c.warm_start.mode) +
+                               " needs the parent's training directory (--warm-from DIR)");
+    }
+    if (c.warm_start.keep_bytes > 0) {
+      std::size_t bytes = TransitionLog::bytes_per_transition(env_->observation_size(),
+                                                              env_->action_space().action_size(), program_.slot_count);
+      std::size_t room = std::min<std::size_t>(c.warm_start.keep_bytes / bytes, agent_->replay_capacity());
+      if (room > 0) log_.emplace(room, env_->observation_size(), env_->action_space().action_size(), program_.slot_count);
+    }
     obs_.resize(env_->observation_size());
     next_obs_.resize(obs_.size());
     action_.resize(env_->action_space().action_size());
@@ -94,6 +110,8 @@ class Run {
   std::unique_ptr<envs::FitnessMeter> meter_;
   std::unique_ptr<Agent> agent_;
   Rng rng_;
+  std::optional<TransitionLog> log_;  // what children inherit (warm_start.keep_bytes > 0)
+  json warm_ = json();  // how this training was warm-started (null: cold)
   Progress p_;
   std::vector<float> obs_, next_obs_;
   std::vector<double> action_;
@@ -112,7 +130,11 @@ class Run {
   double seconds() const {
     return p_.wall_before + std::chrono::duration<double>(Clock::now() - started_).count();
   }
-  std::string fingerprint() const { return checked::dump(program_) + describe_config(cfg_); }
+  std::string fingerprint() const {
+    std::string parents;
+    for (const std::string& d : cfg_.warm_from) parents += "warm_from = " + d + "\n";
+    return checked::dump(program_) + describe_config(cfg_) + parents;
+  }
 
   static void to_float(std::span<const double> in, std::vector<float>& out) {
     for (std::size_t k = 0; k < in.size(); ++k) out[k] = static_cast<float>(in[k]);
@@ -128,6 +150,8 @@ class Run {
 
   float learner_reward(double total);
   void step_once();
+  void warm_begin();
+  void keep_for_children();
   void end_episode();
   void log_row();
   void open_curve(bool resumed);
@@ -181,6 +205,7 @@ void Run::step_once() {
   meter_->observe(*env_, r);
   to_float(env_->observation(), next_obs_);
   agent_->store(obs_, action_, reward, next_obs_, r.terminated);
+  if (log_) log_->add(obs_, action_, next_obs_, r.terminated, env_->variables());
   episode_program_ += reward;
   episode_env_ += env_->reward();
   ++episode_length_;
@@ -257,6 +282,8 @@ void Run::save_checkpoint() {
   json counts = json::array();
   for (const NonFiniteCounts& c : evaluator_.nonfinite_counts()) counts.push_back({c.nan, c.pos_inf, c.neg_inf});
   state["nonfinite"] = counts;
+  state["warm_start"] = warm_;
+  if (log_) log_->save((fresh / kTransitionsFile).string(), env_name_);
   write_file_atomically(fresh / "trainer.json", state.dump());
   fs::remove_all(old);
   if (fs::exists(dir)) fs::rename(dir, old);
@@ -296,8 +323,62 @@ bool Run::try_resume() {
   for (const json& c : s.at("nonfinite")) counts.push_back({c[0].get<uint64_t>(), c[1].get<uint64_t>(), c[2].get<uint64_t>()});
   evaluator_.set_nonfinite_counts(counts);
   env_->set_total_steps(s.at("total_steps").get<uint64_t>());
+  warm_ = s.value("warm_start", json());
+  if (log_) {
+    std::string task;
+    TransitionLog saved = TransitionLog::load((dir / kTransitionsFile).string(), task);
+    for (std::size_t k = 0; k < saved.size(); ++k) {
+      log_->add(saved.obs(k), saved.action(k), saved.next_obs(k), saved.terminated(k), saved.slots(k));
+    }
+  }
   last_checkpoint_ = start_step_ = p_.step;
   return true;
+}
+
+// The parents' transitions, relabelled with this program through the batched
+// entry, fill the learner's replay (and the log children inherit) before the
+// first step; replay+weights also loads the first parent's networks and
+// re-fits the value to the new rewards before any policy update.
+void Run::warm_begin() {
+  Clock::time_point t = Clock::now();
+  LogShape shape{env_name_, env_->observation_size(), env_->action_space().action_size(), program_.slot_count};
+  TransitionLog inherited = inherited_transitions(cfg_.warm_from, shape, agent_->replay_capacity());
+  Relabelled labels = relabel(inherited, reward_, cfg_.nonfinite);
+  for (std::size_t k = 0; k < inherited.size(); ++k) {
+    agent_->store(inherited.obs(k), inherited.action(k), learner_reward(labels.totals[k]), inherited.next_obs(k),
+                  inherited.terminated(k));
+    if (log_) log_->add(inherited.obs(k), inherited.action(k), inherited.next_obs(k), inherited.terminated(k),
+                        inherited.slots(k));
+  }
+  agent_->inherit(inherited.size());
+  std::size_t refit = 0;
+  if (cfg_.warm_start.mode == WarmStart::ReplayWeights) {
+    std::string weights = (fs::path(cfg_.warm_from.front()) / kWeightsDir).string();
+    if (!fs::exists(weights)) throw std::runtime_error("cannot warm-start from " + cfg_.warm_from.front() + ": it kept no weights/");
+    try {
+      agent_->load_weights(weights);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot load the networks of " + weights + " (another network shape?): " + e.what());
+    }
+    refit = agent_->refit(cfg_.warm_start.refit_updates, rng_);
+  }
+  warm_ = {{"mode", warm_start_name(cfg_.warm_start.mode)}, {"parents", cfg_.warm_from},
+           {"transitions", inherited.size()}, {"relabel_seconds", labels.seconds},
+           {"nonfinite_replaced", labels.replaced}, {"refit_updates", refit},
+           {"seconds", std::chrono::duration<double>(Clock::now() - t).count()}};
+}
+
+// What children of this training start from: the newest transitions
+// (bounded by warm_start.keep_bytes) and, when asked, the networks.
+void Run::keep_for_children() {
+  if (log_) log_->save((out_ / kTransitionsFile).string(), env_name_);
+  if (cfg_.warm_start.keep_weights) {
+    fs::path tmp = out_ / "weights.new";
+    fs::remove_all(tmp);
+    agent_->save_weights(tmp.string());
+    fs::remove_all(out_ / kWeightsDir);
+    fs::rename(tmp, out_ / kWeightsDir);
+  }
 }
 
 // Deterministic-policy episodes scored by the fitness function and the
@@ -378,6 +459,7 @@ envs::TrainingResult Run::result(const std::string& status, const std::string& e
                {"time_breakdown", {{"act", timing_.act}, {"env", timing_.env}, {"reward", timing_.reward},
                                    {"learn", timing_.learn}}}};
   if (!warnings_.empty()) r.details["warnings"] = warnings_;
+  if (!warm_.is_null()) r.details["warm_start"] = warm_;
   if (!eval.is_null()) {
     r.fitness = eval["mean_fitness"].get<double>();
     r.episode_fitness = eval["fitness"].get<std::vector<double>>();
@@ -402,6 +484,7 @@ TrainOutcome Run::execute() {
   begin_episode();
   started_ = Clock::now();
   try {
+    if (!outcome.resumed && cfg_.warm_start.mode != WarmStart::None) warm_begin();
     while (p_.step < cfg_.steps) {
       step_once();
       if (cfg_.log_every && p_.step % cfg_.log_every == 0) log_row();
@@ -409,6 +492,7 @@ TrainOutcome Run::execute() {
     evaluator_.stats().checkpoint();
     json eval = evaluate();
     agent_->save_policy((out_ / "policy.pt").string());
+    keep_for_children();
     envs::write_training_result(out_.string(), result("ok", "", eval));
     fs::remove_all(out_ / "checkpoint");
     outcome.ok = true;

@@ -72,6 +72,7 @@ add_executable(rv_rl_tests
   rl/dueling_test.cpp
   rl/agent_test.cpp
   rl/trainer_test.cpp
+  rl/warm_start_test.cpp
   rl/learning_test.cpp
   rl/alloc_test.cpp)
 target_link_libraries(rv_rl_tests PRIVATE rv_trainer ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json doctest::doctest)
