@@ -139,7 +139,7 @@ int dry_run(const EvolveArgs& args) {
     Individual ind;
     ind.id = slot + 1;
     ind.slot = slot;
-    jobs.push_back(training_job(c, dir, self_path(), ind, 1));
+    jobs.push_back(training_job(c, dir, self_path(), ind, 1, warm_arguments(c, {}, true)));
     for (int r = 1; r < c.training.seeds_per_individual; ++r) {
       Evaluation e;
       e.individual = ind.id;
@@ -152,12 +152,16 @@ int dry_run(const EvolveArgs& args) {
   std::unique_ptr<Executor> exec = make_executor(c, dir.root(), self_path());
   fmt::print("# revolvec evolve --dry-run: generation 0 of run {} ({} executor); nothing was created or submitted\n{}",
              dir.root(), exec->name(), exec->dry_run(jobs));
-  int64_t in_run = int64_t{c.run.generations} * c.run.individuals * c.training.seeds_per_individual;
+  int64_t per_generation = int64_t{c.run.individuals} * c.training.seeds_per_individual;
+  int64_t in_run = c.run.generations * per_generation;
   int64_t final = c.run.final_evaluation_seeds > 0 ? int64_t{c.run.final_top_k} * c.run.final_evaluation_seeds : 0;
+  int64_t child_steps = warm_starting(c) ? warm_start_steps(c) : c.training.steps;
+  int64_t steps = (per_generation + final) * c.training.steps + (in_run - per_generation) * child_steps;
   fmt::print("# the whole run, at most: {} generations x {} individuals x {} seed(s) = {} trainings, then {} x {} = {} "
-             "for the final re-evaluation; {} environment steps (retries not counted)\n",
+             "for the final re-evaluation; {} environment steps{} (retries not counted)\n",
              c.run.generations, c.run.individuals, c.training.seeds_per_individual, in_run, c.run.final_top_k,
-             c.run.final_evaluation_seeds, final, (in_run + final) * c.training.steps);
+             c.run.final_evaluation_seeds, final, steps,
+             warm_starting(c) ? fmt::format(", every child after generation 0 warm-started for {}", child_steps) : "");
   return 0;
 }
 

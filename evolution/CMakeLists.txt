@@ -22,6 +22,7 @@ add_library(rv_evolution STATIC
   run/run_dir.cpp
   run/evolution_loop.cpp
   run/loop_evaluations.cpp
+  run/loop_warm_start.cpp
   run/live_view.cpp
   execute/executor.cpp
   execute/local_executor.cpp

@@ -109,6 +109,7 @@ add_executable(rv_evolution_tests
   evolution/simulated_test.cpp
   evolution/run_test.cpp
   evolution/kill_test.cpp
+  evolution/warm_start_test.cpp
   evolution/seeds_test.cpp
   evolution/slurm_test.cpp
   evolution/slurm_executor_test.cpp

@@ -18,6 +18,10 @@ std::vector<std::string> render_command(const std::vector<std::string>& command,
       {"{individual}", std::to_string(v.individual)}};
   std::vector<std::string> out;
   for (std::string arg : command) {
+    if (arg == "{warm_start}") {
+      out.insert(out.end(), v.warm_start.begin(), v.warm_start.end());
+      continue;
+    }
     for (const auto& [key, value] : subst) {
       for (std::size_t at = arg.find(key); at != std::string::npos; at = arg.find(key, at + value.size())) {
         arg.replace(at, key.size(), value);

@@ -87,7 +87,9 @@ std::unique_ptr<Executor> make_executor(const RunConfig& config, const std::stri
                                         const std::string& revolvec);
 
 // "{revolvec}", "{program}", "{env}", "{steps}", "{seed}", "{out}",
-// "{threads}", "{individual}" in each argument of `command` replaced.
+// "{threads}", "{individual}" in each argument of `command` replaced. An
+// argument that is exactly "{warm_start}" becomes the warm-start arguments
+// (zero or more: --warm-from DIR, --set warm_start.*=...).
 // {task} (and its old name {env}) is what names the task to a trainer: a
 // built-in task's name, or a task folder's absolute path.
 struct CommandValues {
@@ -95,6 +97,7 @@ struct CommandValues {
   int64_t steps = 0, individual = 0;
   uint64_t seed = 0;
   int threads = 1;
+  std::vector<std::string> warm_start;
 };
 std::vector<std::string> render_command(const std::vector<std::string>& command,
                                         const CommandValues& values);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rv::evo {
@@ -129,6 +130,15 @@ std::vector<KeySpec> execution_keys() {
       number<C>(FIELD(training.timeout_seconds), 0.01, 1e9, "a training running longer is killed and failed"),
       integer<C>(FIELD(training.retries), 0, 100, "re-runs of a failed training before the individual fails"),
       integer<C>(FIELD(training.seeds_per_individual), 1, 1000, "trainings per individual on derived seeds (fitness: their mean)"),
+      choice<C>(FIELD(training.warm_start),
+                {{"none", std::string("none")}, {"replay", std::string("replay")},
+                 {"replay+weights", std::string("replay+weights")}},
+                "children start from their parents' relabelled replay (and networks), or cold"),
+      integer<C>(FIELD(training.warm_start_steps), 0, INT64_MAX, "a warm-started child's environment steps (0: half of training.steps)"),
+      integer<C>(FIELD(training.warm_start_refit_updates), 0, INT64_MAX,
+                 "replay+weights: value updates on the relabelled replay before any policy update"),
+      integer<C>(FIELD(training.replay_keep_bytes), 1, INT64_MAX,
+                 "the most of its newest transitions each individual keeps for its children"),
       legacy,
       choice<C>(FIELD(executor.kind), {{"local", std::string("local")}, {"slurm", std::string("slurm")}},
                 "where trainings run: child processes or Slurm job arrays"),
@@ -179,16 +189,38 @@ const config::Table<RunConfig>& run_config_table() {
   return table;
 }
 
+namespace {
+
+// What no single key's bounds can say.
+void check_combinations(const RunConfig& c, const std::string& name) {
+  const std::vector<std::string>& cmd = c.training.command;
+  if (c.training.warm_start != "none" && std::find(cmd.begin(), cmd.end(), "{warm_start}") == cmd.end()) {
+    throw ConfigError(fmt::format(
+        "{}: training.warm_start = \"{}\" needs \"{{warm_start}}\" as an argument of training.command: that is where "
+        "the loop puts the trainer's --warm-from and --set warm_start.* arguments (docs/evolution.md, "
+        "\"Warm-started children\")",
+        name, c.training.warm_start));
+  }
+}
+
+}  // namespace
+
 RunConfig parse_config(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
   RunConfig c;
   run_config_table().read(c, text, name, overrides);
+  check_combinations(c, name);
   return c;
 }
 
 RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
   RunConfig c;
   run_config_table().read_file(c, path, overrides);
+  check_combinations(c, path);
   return c;
+}
+
+int64_t warm_start_steps(const RunConfig& c) {
+  return c.training.warm_start_steps > 0 ? c.training.warm_start_steps : std::max<int64_t>(1, c.training.steps / 2);
 }
 
 std::string config_to_toml(const RunConfig& c) {

@@ -101,13 +101,17 @@ struct PromptsSection {
 struct TrainingSection {
   std::vector<std::string> command = {"{revolvec}", "train", "{program}", "--task", "{task}",
                                       "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}",
-                                      "--threads", "{threads}"};
+                                      "--threads", "{threads}", "{warm_start}"};
   int64_t steps = 100000;               // environment steps per training
   int slots = 1;                        // trainings at once (local executor)
   int threads = 1;                      // threads per training
   double timeout_seconds = 86400;       // a training running longer is killed and failed
   int retries = 0;                      // re-runs of a failed training before the individual fails
   int seeds_per_individual = 1;         // trainings per individual on derived seeds; fitness is their mean
+  std::string warm_start = "none";      // none | replay | replay+weights: children start from their parents' experience
+  int64_t warm_start_steps = 0;         // a warm-started child's environment steps (0: half of training.steps)
+  int64_t warm_start_refit_updates = 1000;  // replay+weights: value updates on the relabelled replay before any policy update
+  int64_t replay_keep_bytes = 256 << 20;    // the most of its newest transitions each individual keeps for children
 };
 
 // Where trainings run: "local" (child processes of the loop, at most
@@ -155,6 +159,9 @@ struct RunConfig {
 RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 RunConfig parse_config(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides = {});
+
+// The environment steps of a warm-started child's training.
+int64_t warm_start_steps(const RunConfig& config);
 
 // The configuration as TOML text that parse_config reads back unchanged.
 std::string config_to_toml(const RunConfig& config);

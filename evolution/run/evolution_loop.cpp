@@ -69,6 +69,7 @@ EvolutionLoop::EvolutionLoop(const RunConfig& config, RunDir& dir, RunDb& db, Op
 
 LoopEnd EvolutionLoop::run() {
   recover();
+  remove_unused_experience();
   LoopEnd end = evolve();
   if (end != LoopEnd::Finished && end != LoopEnd::ThresholdReached) return end;
   if (!reevaluate()) return LoopEnd::Stopped;
@@ -250,6 +251,7 @@ Individual EvolutionLoop::store_proposal(int g, int slot, int a, int island, con
   ind.island = island;
   ind.op = p.op;
   for (const ParentInfo& pi : r.parents) ind.parents.push_back(pi.id);
+  if (p.ok) ind.warm_from = usable_parents(ind);
   ind.status = p.ok ? Status::Proposed : Status::Invalid;
   ind.program = p.program;
   ind.diagnostics = p.diagnostics;
@@ -282,18 +284,18 @@ void EvolutionLoop::write_transcript(const Individual& ind) {
 }
 
 TrainingJob training_job(const RunConfig& c, const RunDir& dir, const std::string& revolvec,
-                         const Individual& ind, int attempt) {
+                         const Individual& ind, int attempt, std::vector<std::string> warm) {
   std::string out = dir.training_dir(ind.id, attempt);
-  CommandValues v{revolvec, dir.program_path(ind.id), envs::load_task(c.run.task)->reference(), out, c.training.steps,
-                  ind.id,
-                  training_seed(c.run.seed, ind.generation, ind.slot), c.training.threads};
+  CommandValues v{revolvec, dir.program_path(ind.id), envs::load_task(c.run.task)->reference(), out,
+                  training_steps(c, ind), ind.id, training_seed(c.run.seed, ind.generation, ind.slot),
+                  c.training.threads, std::move(warm)};
   return {ind.id, render_command(c.training.command, v), out, (fs::path(out) / "train.log").string(),
           c.training.timeout_seconds};
 }
 
 TrainingJob EvolutionLoop::job_for(Individual& ind) {
   int attempt = ind.training_attempts + 1;
-  TrainingJob job = training_job(c_, dir_, hooks_.revolvec_path, ind, attempt);
+  TrainingJob job = training_job(c_, dir_, hooks_.revolvec_path, ind, attempt, warm_arguments(ind, true));
   const std::string& out = job.out_dir;
   std::error_code ec;
   fs::remove_all(out, ec);
@@ -350,7 +352,8 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
   Individual ind = *db_.find(end.individual);
   uint64_t seed = training_seed(c_.run.seed, ind.generation, ind.slot);
   if (end.kind == EndKind::Exited && end.exit_code == 0) {
-    envs::ResultCheck check = envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), c_.training.steps, seed);
+    envs::ResultCheck check =
+        envs::read_training_result(ind.train_dir, envs::load_task(c_.run.task)->name(), training_steps(c_, ind), seed);
     if (check.result) {
       ind.status = Status::Trained;
       ind.result = check.result->text;
@@ -363,7 +366,7 @@ void EvolutionLoop::finish_training(const JobEnd& end) {
       return;
     }
   }
-  std::string error = training_failure(end, ind.train_dir, c_.run.task, c_.training.steps, seed);
+  std::string error = training_failure(end, ind.train_dir, c_.run.task, training_steps(c_, ind), seed);
   ++ind.training_failures;
   ind.error = error;
   if (ind.training_failures <= c_.training.retries) {
@@ -426,6 +429,7 @@ void EvolutionLoop::select(int g) {
     db_.set_phase(g, Phase::Done);
     db_.set_generation_summary(g, n ? best : 0.0, n ? sum / n : 0.0, n, failed);
   });
+  remove_unused_experience();
 }
 
 bool EvolutionLoop::threshold_reached() const {

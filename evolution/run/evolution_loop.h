@@ -102,6 +102,9 @@ class EvolutionLoop {
   void average_seeds(int g);
   bool reevaluate();     // false: stopped
   std::vector<Evaluation> pending_of(const std::vector<int64_t>& individuals, EvalPurpose purpose) const;
+  std::vector<int64_t> usable_parents(const Individual& child) const;  // loop_warm_start.cpp
+  std::vector<std::string> warm_arguments(const Individual& ind, bool keep) const;
+  void remove_unused_experience();
   bool stopping() const { return hooks_.stop && hooks_.stop->load(); }
   void report();
 
@@ -135,13 +138,26 @@ uint64_t replica_seed(uint64_t run_seed, int generation, int slot, int replica);
 // apart from every training seed of the run).
 uint64_t final_seed(uint64_t run_seed, int generation, int slot, int replica);
 
-// The training of an evaluation row's current attempt (its dir).
+// Whether children start from their parents' experience (training.warm_start).
+bool warm_starting(const RunConfig& config);
+// The environment steps of `ind`'s trainings: training.steps, or the warm
+// start's when it starts from parents. The final re-evaluation's are
+// always training.steps.
+int64_t training_steps(const RunConfig& config, const Individual& ind);
+
+// What "{warm_start}" in training.command becomes: with keep, the trainer
+// keeps its experience for children; with parents' training directories,
+// it starts from theirs. Nothing when training.warm_start is "none".
+std::vector<std::string> warm_arguments(const RunConfig& config, const std::vector<std::string>& parent_dirs, bool keep);
+
+// The training of an evaluation row's current attempt (its dir). `warm`:
+// what "{warm_start}" becomes (EvolutionLoop::warm_arguments).
 TrainingJob evaluation_job(const RunConfig& config, const RunDir& dir, const std::string& revolvec,
-                           const Individual& ind, const Evaluation& e);
+                           const Individual& ind, const Evaluation& e, std::vector<std::string> warm = {});
 
 // The training of `ind`'s attempt `attempt` (1-based): the rendered
 // command, its directory and log. Creates nothing.
 TrainingJob training_job(const RunConfig& config, const RunDir& dir, const std::string& revolvec,
-                         const Individual& ind, int attempt);
+                         const Individual& ind, int attempt, std::vector<std::string> warm = {});
 
 }  // namespace rv::evo

@@ -18,10 +18,20 @@ namespace rv::evo {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A further seed trains as its individual does (warm or cold); the final
+// re-evaluation always cold, for training.steps.
+int64_t evaluation_steps(const RunConfig& c, const Individual& ind, const Evaluation& e) {
+  return e.purpose == EvalPurpose::Final ? c.training.steps : training_steps(c, ind);
+}
+
+}  // namespace
+
 TrainingJob evaluation_job(const RunConfig& c, const RunDir& dir, const std::string& revolvec, const Individual& ind,
-                           const Evaluation& e) {
+                           const Evaluation& e, std::vector<std::string> warm) {
   CommandValues v{revolvec, dir.program_path(ind.id), envs::load_task(c.run.task)->reference(), e.dir,
-                  c.training.steps, ind.id, e.seed, c.training.threads};
+                  evaluation_steps(c, ind, e), ind.id, e.seed, c.training.threads, std::move(warm)};
   return {ind.id, render_command(c.training.command, v), e.dir, (fs::path(e.dir) / "train.log").string(),
           c.training.timeout_seconds, e.id};
 }
@@ -67,7 +77,8 @@ TrainingJob EvolutionLoop::start_evaluation(Evaluation& e) {
   fs::remove_all(e.dir, ec);
   fs::create_directories(e.dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", e.dir, ec.message()));
-  TrainingJob job = evaluation_job(c_, dir_, hooks_.revolvec_path, ind, e);
+  std::vector<std::string> warm = e.purpose == EvalPurpose::Seed ? warm_arguments(ind, false) : std::vector<std::string>{};
+  TrainingJob job = evaluation_job(c_, dir_, hooks_.revolvec_path, ind, e, std::move(warm));
   e.status = EvalStatus::Training;
   e.handle.clear();
   db_.update_evaluation(e);
@@ -96,7 +107,7 @@ void EvolutionLoop::finish_evaluation(const JobEnd& end) {
   Evaluation e = *found;
   Individual ind = *db_.find(e.individual);
   envs::ResultCheck check =
-      envs::read_training_result(e.dir, envs::load_task(c_.run.task)->name(), c_.training.steps, e.seed);
+      envs::read_training_result(e.dir, envs::load_task(c_.run.task)->name(), evaluation_steps(c_, ind, e), e.seed);
   if (end.kind == EndKind::Exited && end.exit_code == 0 && check.result) {
     e.status = EvalStatus::Trained;
     e.fitness = check.result->fitness;
@@ -107,7 +118,7 @@ void EvolutionLoop::finish_evaluation(const JobEnd& end) {
                         e.seed, *e.fitness, end.wall_seconds));
     return;
   }
-  e.error = training_failure(end, e.dir, c_.run.task, c_.training.steps, e.seed);
+  e.error = training_failure(end, e.dir, c_.run.task, evaluation_steps(c_, ind, e), e.seed);
   ++e.failures;
   bool retry = e.failures <= c_.training.retries;
   e.status = retry ? EvalStatus::Pending : EvalStatus::Failed;
@@ -126,7 +137,7 @@ void EvolutionLoop::recover_evaluations() {
     if (e.status != EvalStatus::Training) continue;
     Individual ind = *db_.find(e.individual);
     if (exec_.reattach(evaluation_job(c_, dir_, hooks_.revolvec_path, ind, e), e.handle)) continue;
-    envs::ResultCheck check = envs::read_training_result(e.dir, task, c_.training.steps, e.seed);
+    envs::ResultCheck check = envs::read_training_result(e.dir, task, evaluation_steps(c_, ind, e), e.seed);
     if (check.result) {
       e.status = EvalStatus::Trained;
       e.fitness = check.result->fitness;

@@ -49,6 +49,7 @@ struct Individual {
   int repair_rounds = 0;         // LLM: repair requests used
   int duplicates = 0;            // LLM: replies rejected as a copy of a program the run already has
   double llm_cost = 0;           // LLM: what its calls cost (llm.price_per_million_*)
+  std::vector<int64_t> warm_from;  // parents whose kept experience its trainings start from (empty: cold)
 };
 
 }  // namespace rv::evo

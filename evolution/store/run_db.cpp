@@ -27,7 +27,7 @@ constexpr const char* kColumns =
     "id, generation, slot, attempt, island, operator, parents, status, program, diagnostics, "
     "operator_note, training_attempts, executor_handle, train_dir, result, raw_fitness, fitness, "
     "feedback, error, selected, llm_calls, llm_tokens, compiled_first_try, repair_rounds, "
-    "training_failures, duplicates, llm_cost";
+    "training_failures, duplicates, llm_cost, warm_from";
 
 Individual read_individual(const Statement& s) {
   Individual i;
@@ -58,6 +58,7 @@ Individual read_individual(const Statement& s) {
   i.training_failures = static_cast<int>(s.integer(24));
   i.duplicates = static_cast<int>(s.integer(25));
   i.llm_cost = s.real(26);
+  i.warm_from = nlohmann::json::parse(s.text(27)).get<std::vector<int64_t>>();
   return i;
 }
 
@@ -67,7 +68,7 @@ std::vector<DbValue> mutable_values(const Individual& i) {
           i.executor_handle, i.train_dir, i.result, opt(i.raw_fitness), opt(i.fitness),
           i.feedback, i.error, opt_bool(i.selected), int64_t{i.llm_calls}, i.llm_tokens,
           opt_bool(i.compiled_first_try), int64_t{i.repair_rounds}, int64_t{i.training_failures},
-          int64_t{i.duplicates}, i.llm_cost};
+          int64_t{i.duplicates}, i.llm_cost, parents_json(i.warm_from)};
 }
 
 }  // namespace
@@ -146,6 +147,10 @@ RunDb RunDb::open(const std::string& path) {
     r.migrate_from_2();
     version = r.meta("schema_version");
   }
+  if (version == "3") {
+    r.migrate_from_3();
+    version = r.meta("schema_version");
+  }
   if (version != std::to_string(kSchemaVersion)) {
     throw DbError(fmt::format("{}: run database schema version `{}`, this revolvec reads {}", path,
                               version, kSchemaVersion));
@@ -181,6 +186,16 @@ void RunDb::migrate_from_2() {
   });
 }
 
+// Version 4 added the parents an individual's training started from (the
+// warm start). A run made before started every training cold.
+void RunDb::migrate_from_3() {
+  db_.transaction([&] {
+    db_.exec("ALTER TABLE individuals ADD COLUMN warm_from TEXT NOT NULL DEFAULT '[]';");
+    set_meta("schema_version", "4");
+    log(-1, 0, "migrate", "run database schema 3 -> 4 (warm-started trainings)");
+  });
+}
+
 void RunDb::create_tables() {
   create_evaluations_table();
   db_.exec(R"sql(
@@ -195,6 +210,7 @@ CREATE TABLE individuals(
   llm_tokens INTEGER NOT NULL, compiled_first_try INTEGER, repair_rounds INTEGER NOT NULL,
   training_failures INTEGER NOT NULL, created_at REAL NOT NULL, updated_at REAL NOT NULL,
   duplicates INTEGER NOT NULL DEFAULT 0, llm_cost REAL NOT NULL DEFAULT 0,
+  warm_from TEXT NOT NULL DEFAULT '[]',
   UNIQUE(generation, slot, attempt));
 CREATE TABLE membership(
   island INTEGER NOT NULL, individual INTEGER NOT NULL REFERENCES individuals(id),
@@ -254,8 +270,8 @@ int64_t RunDb::insert(const Individual& ind) {
            "INSERT INTO individuals(generation, slot, attempt, island, operator, parents, status, "
            "program, diagnostics, operator_note, training_attempts, executor_handle, train_dir, "
            "result, raw_fitness, fitness, feedback, error, selected, llm_calls, llm_tokens, "
-           "compiled_first_try, repair_rounds, training_failures, duplicates, llm_cost, created_at, updated_at) "
-           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+           "compiled_first_try, repair_rounds, training_failures, duplicates, llm_cost, warm_from, created_at, updated_at) "
+           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind_all(values)
         .run();
     id = db_.last_insert_id();
@@ -274,7 +290,7 @@ void RunDb::update(const Individual& ind) {
            "diagnostics=?, operator_note=?, training_attempts=?, executor_handle=?, train_dir=?, "
            "result=?, raw_fitness=?, fitness=?, feedback=?, error=?, selected=?, llm_calls=?, "
            "llm_tokens=?, compiled_first_try=?, repair_rounds=?, training_failures=?, duplicates=?, llm_cost=?, "
-           "updated_at=? "
+           "warm_from=?, updated_at=? "
            "WHERE id=?")
         .bind_all(values)
         .run();
@@ -478,15 +494,15 @@ std::string RunDb::canonical_dump() const {
   std::string out;
   Statement s = db_.prepare(
       "SELECT id, generation, slot, attempt, island, operator, parents, status, program, "
-      "diagnostics, operator_note, raw_fitness, fitness, feedback, error, selected "
+      "diagnostics, operator_note, raw_fitness, fitness, feedback, error, selected, warm_from "
       "FROM individuals ORDER BY id");
   while (s.step()) {
-    out += fmt::format("individual {} g{} s{} a{} island {} {} parents {} {} raw {} fit {} sel {}\n",
+    out += fmt::format("individual {} g{} s{} a{} island {} {} parents {} {} raw {} fit {} sel {} warm {}\n",
                        s.integer(0), s.integer(1), s.integer(2), s.integer(3), s.integer(4),
                        s.text(5), s.text(6), s.text(7),
                        s.is_null(11) ? "-" : fmt::format("{:.17g}", s.real(11)),
                        s.is_null(12) ? "-" : fmt::format("{:.17g}", s.real(12)),
-                       s.is_null(15) ? "-" : std::to_string(s.integer(15)));
+                       s.is_null(15) ? "-" : std::to_string(s.integer(15)), s.text(16));
     out += fmt::format("  note: {}\n  feedback: {}\n  error: {}\n  diagnostics: {}\n{}\n",
                        s.text(10), s.text(13), s.text(14), s.text(9), s.text(8));
   }

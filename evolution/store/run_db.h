@@ -69,7 +69,7 @@ LlmUsage total_usage(const std::vector<LlmUsage>& per_generation);
 
 class RunDb {
  public:
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
 
   // Creates the file and its tables (fails if the database exists).
   static RunDb create(const std::string& path, const std::string& config_toml);
@@ -127,6 +127,7 @@ class RunDb {
   void create_tables();
   void migrate_from_1();
   void migrate_from_2();
+  void migrate_from_3();
   void create_evaluations_table();
   std::string canonical_evaluations() const;
   Database db_;

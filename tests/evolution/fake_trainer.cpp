@@ -27,6 +27,11 @@
 // REVOLVEC_FAKE_SLEEP_MS=N sleeps N ms first.
 // --seed-noise A adds A * U(-1, 1), drawn from the seed, to the fitness:
 // the luck of a seed that multi-seed fitness and re-evaluation average out.
+// The warm start's arguments are honoured as far as the loop can see them:
+// --set warm_start.keep_bytes=N writes a stand-in transitions.bin,
+// warm_start.keep_weights=true a weights/ directory, and each --warm-from
+// DIR must hold a transitions.bin (else the training fails, as a real one
+// does); the parents are recorded under "warm_start" in result.json.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -63,6 +68,7 @@ struct Args {
   int64_t steps = 0;
   uint64_t seed = 0;
   double seed_noise = 0;  // --seed-noise A: fitness + A * U(-1, 1) drawn from the seed, as a real training's luck
+  std::vector<std::string> warm_from, settings;  // --warm-from DIR, --set KEY=VALUE
 };
 
 Args parse_args(int argc, char** argv) {
@@ -79,6 +85,8 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--out") a.out = next();
     else if (s == "--threads") next();
     else if (s == "--seed-noise") a.seed_noise = std::stod(next());
+    else if (s == "--warm-from") a.warm_from.push_back(next());
+    else if (s == "--set") a.settings.push_back(next());
     else if (a.program.empty()) a.program = s;
     else throw std::invalid_argument("unexpected argument " + s);
   }
@@ -217,6 +225,9 @@ int run(const Args& a) {
   }
   std::string mode = directive(text);
   if (std::optional<int> code = act_out(a, mode)) return *code;
+  for (const std::string& d : a.warm_from) {
+    if (!fs::exists(fs::path(d) / "transitions.bin")) return fail(a, "cannot warm-start from " + d + ": transitions.bin does not exist", 1);
+  }
 
   std::shared_ptr<const rv::envs::Task> task = rv::envs::load_task(a.task);
   rv::FrontendResult r = rv::check_text(a.program, text, task->schemas());
@@ -249,6 +260,14 @@ int run(const Args& a) {
   result.trajectories = {"eval_0.traj"}, result.policy = "policy.pt", result.curve = "curve.csv";
   for (const auto& [label, score] : aspect_scores.items()) result.aspects[label] = score.get<double>();
   result.details["evaluation"] = {{"episodes", 4}, {"returns", ev.returns}, {"lengths", ev.lengths}};
+  if (!a.warm_from.empty()) result.details["warm_start"] = {{"parents", a.warm_from}};
+  for (const std::string& s : a.settings) {
+    if (s.rfind("warm_start.keep_bytes=", 0) == 0) write(fs::path(a.out) / "transitions.bin", "fake transitions\n");
+    if (s == "warm_start.keep_weights=true") {
+      fs::create_directories(fs::path(a.out) / "weights");
+      write(fs::path(a.out) / "weights" / "a.pt", "fake weights\n");
+    }
+  }
   rv::envs::write_training_result(a.out, result);
   return 0;
 }

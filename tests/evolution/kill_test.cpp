@@ -89,3 +89,10 @@ TEST_CASE("kill -9 with fitness seeds and a final re-evaluation, then resume: th
   c.run.final_evaluation_seeds = 3;
   kill_and_resume(c, "kill_seeds");
 }
+
+TEST_CASE("kill -9 with warm-started children, then resume: the same final database") {
+  RunConfig c = fake_run_config("loop", 3, 4);
+  c.training.warm_start = "replay+weights";
+  c.training.warm_start_steps = 300;
+  kill_and_resume(c, "kill_warm");
+}

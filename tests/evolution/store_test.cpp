@@ -40,6 +40,10 @@ TEST_CASE("run database: a schema 1 run is migrated in place and keeps its rows"
   CHECK(*i->fitness == 0.5);
   CHECK(i->duplicates == 0);
   CHECK(i->llm_cost == 0);
+  CHECK(i->warm_from.empty());  // version 4's column: a cold start
+  i->warm_from = {7, 9};
+  db.update(*i);
+  CHECK(db.find(1)->warm_from == std::vector<int64_t>{7, 9});
   std::vector<LlmCallRecord> calls = db.llm_calls(0, 0, 0);
   REQUIRE(calls.size() == 1);
   CHECK(calls[0].prompt_tokens == 100);
@@ -68,7 +72,7 @@ TEST_CASE("run database: a newer schema is refused with both versions named") {
     RunDb db = RunDb::create(dir + "/run.db", "");
     db.set_meta("schema_version", "99");
   }
-  CHECK_THROWS_WITH_AS(RunDb::open(dir + "/run.db"), doctest::Contains("schema version `99`, this revolvec reads 3"),
+  CHECK_THROWS_WITH_AS(RunDb::open(dir + "/run.db"), doctest::Contains("schema version `99`, this revolvec reads 4"),
                        DbError);
 }
 

@@ -51,7 +51,8 @@ std::string temp_dir(const std::string& name) {
 }
 
 std::vector<std::string> fake_trainer_command() {
-  return {FAKE_TRAINER, "{program}", "--task", "{task}", "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}"};
+  return {FAKE_TRAINER, "{program}", "--task", "{task}", "--steps", "{steps}", "--seed", "{seed}", "--out", "{out}",
+          "{warm_start}"};
 }
 
 RunConfig fake_run_config(const std::string& env, int generations, int individuals) {
