@@ -122,6 +122,7 @@ target_compile_definitions(rv_evolution_tests PRIVATE
 add_dependencies(rv_evolution_tests revolvec rv_fake_trainer)
 revolvec_warnings(rv_evolution_tests)
 add_test(NAME evolution COMMAND rv_evolution_tests)
+add_test(NAME study_smoke COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/bench/study_smoke_test.py" "${PROJECT_BINARY_DIR}")
 add_test(NAME evolve_cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/evolution/evolve_cli_test.sh"
          $<TARGET_FILE:revolvec> $<TARGET_FILE:rv_fake_trainer> "${CMAKE_CURRENT_BINARY_DIR}/evolve_cli_tmp"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
