@@ -184,7 +184,10 @@ def read_run(path):
     con = sqlite3.connect(f"file:{os.path.join(path, 'run.db')}?mode=ro", uri=True)
     inds = con.execute("SELECT id, generation, raw_fitness, result FROM individuals ORDER BY generation, id").fetchall()
     evals = con.execute("SELECT individual, purpose, fitness, dir FROM evaluations WHERE status = 'trained'").fetchall()
+    # each training process's wall time, start-up and evaluation included, as the loop logged it
+    ends = con.execute("SELECT message FROM events WHERE kind = 'trained'").fetchall()
     con.close()
+    process = sum(float(m.rsplit(" in ", 1)[1].split()[0]) for (m,) in ends if not m.startswith("final"))
     steps_by_gen, best_by_gen, wall, trainings = {}, {}, 0.0, 0
     for _, g, fit, result in inds:
         if not result:
@@ -213,7 +216,7 @@ def read_run(path):
         curve.append((cumulative, best))
     reevaluated = max((statistics.fmean(v) for v in final.values()), default=None)
     return {"curve": curve, "in_run_best": best, "final_best": reevaluated, "steps": cumulative,
-            "trainings": trainings, "cpu_seconds": wall}
+            "trainings": trainings, "training_seconds": wall, "cpu_seconds": process}
 
 
 def curve_rows(path):
@@ -230,8 +233,9 @@ def first_step_reaching(curve_path, target):
 
 def warm_ratios(a, task, method):
     """Per warm child: steps it needed to reach the training fitness its program
-    reached cold at the end of a cold training, as a share of the cold steps."""
-    out = []
+    reached cold at the end of a cold training, as a share of the cold steps
+    (None: not reached), and its evaluated fitness beside the cold training's."""
+    out, pairs = [], []
     seed = a.seeds[0]
     d = os.path.join(a.out, "runs", f"{task}-{method}-{seed}")
     con = sqlite3.connect(f"file:{os.path.join(d, 'run.db')}?mode=ro", uri=True)
@@ -248,7 +252,9 @@ def warm_ratios(a, task, method):
         target = float(rows[-1][5])
         reached = first_step_reaching(os.path.join(dirs[i], "curve.csv"), target)
         out.append(None if reached is None else reached / a.steps)
-    return out
+        with open(os.path.join(cold_dir, "result.json")) as f:
+            pairs.append((r["fitness"], json.load(f)["fitness"]))
+    return out, pairs
 
 
 def measure(a):
@@ -278,7 +284,10 @@ def measure(a):
                 cpu = sum(v["cpu_seconds"] for v in runs)
                 row["evaluations_per_cpu_hour"] = sum(v["trainings"] for v in runs) / (cpu / 3600) if cpu > 0 else None
             if method in WARM:
-                ratios = warm_ratios(a, task, method)
+                ratios, pairs = warm_ratios(a, task, method)
+                row["warm_vs_cold_fitness"] = pairs
+                row["warm_at_least_cold"] = sum(w >= c for w, c in pairs)
+                row["median_warm_minus_cold"] = statistics.median(w - c for w, c in pairs) if pairs else None
                 reached = sorted(r for r in ratios if r is not None)
                 row["warm_children_measured"] = len(ratios)
                 row["warm_reached"] = len(reached)
@@ -306,8 +315,9 @@ def table(study):
              f"{study['warm_steps']} steps; each run's top {s['final_top_k']} re-evaluated on {s['final_seeds']} "
              f"fresh seeds; the expert trained alone on {s['final_seeds']} seeds per run seed.", "",
              "| task | method | final best (re-evaluated), mean | 90% interval over run seeds | in-run best | "
-             "env steps per run | evaluations per CPU-hour | warm: median steps to cold fitness |",
-             "|---|---|---:|---|---:|---:|---:|---:|"]
+             "env steps per run | evaluations per CPU-hour | warm: median steps to cold fitness | "
+             "warm child's fitness against its program's cold fitness |",
+             "|---|---|---:|---|---:|---:|---:|---:|---|"]
     for r in study["rows"]:
         f = r.get("final")
         interval = f"{fmt(f[1])} to {fmt(f[2])}" if f else ""
@@ -315,9 +325,13 @@ def table(study):
         if "median_steps_to_cold_fitness" in r and r["median_steps_to_cold_fitness"] is not None:
             warm = (f"{fmt(r['median_steps_to_cold_fitness'], 2)} of cold ({r['warm_reached']} of "
                     f"{r['warm_children_measured']} reached)")
+        versus = ""
+        if r.get("warm_vs_cold_fitness"):
+            versus = (f"median difference {r['median_warm_minus_cold']:+.3f}; at least as fit in "
+                      f"{r['warm_at_least_cold']} of {len(r['warm_vs_cold_fitness'])}")
         lines.append(f"| {r['task']} | {r['method']} | {fmt(f[0]) if f else ''} | {interval} | "
                      f"{fmt(r.get('in_run_best'))} | {fmt(r.get('steps'), 0)} | "
-                     f"{fmt(r.get('evaluations_per_cpu_hour'), 0)} | {warm} |")
+                     f"{fmt(r.get('evaluations_per_cpu_hour'), 0)} | {warm} | {versus} |")
     return "\n".join(lines) + "\n"
 
 
@@ -353,7 +367,8 @@ def svg(study):
         parts.append(f'<line x1="{pad}" y1="{top + panel - 50}" x2="{X(xmax)}" y2="{top + panel - 50}" stroke="#999"/>')
         parts.append(f'<text x="{pad - 50}" y="{Y(hi) + 4:.1f}">{hi:.3g}</text>'
                      f'<text x="{pad - 50}" y="{Y(lo) + 4:.1f}">{lo:.3g}</text>')
-        parts.append(f'<text x="{X(xmax) - 60:.1f}" y="{top + panel - 32}">{xmax:,.0f} steps</text>')
+        parts.append(f'<text x="{X(xmax) - 60:.1f}" y="{top + panel - 32}">{xmax:,.0f} steps</text>'
+                     f'<text x="{pad - 3}" y="{top + panel - 32}">0</text>')
         for j, (method, c) in enumerate(curves.items()):
             pts = " ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y in c)
             parts.append(f'<polyline points="{pts}" fill="none" stroke="{COLOURS[method]}" stroke-width="2"/>')

@@ -32,7 +32,8 @@ std::optional<Individual> best_of(RunDb& db) { return run_best(db); }
 
 std::string interval_text(const MeanInterval& m) {
   if (m.n == 0) return "no fresh seed trained";
-  return fmt::format("{:.4g} [90% {:.4g} to {:.4g}] over {} fresh seed{}", m.mean, m.lo, m.hi, m.n, m.n == 1 ? "" : "s");
+  return fmt::format("{:.4g} [{:g}% {:.4g} to {:.4g}] over {} fresh seed{}", m.mean, kIntervalLevel * 100, m.lo, m.hi,
+                     m.n, m.n == 1 ? "" : "s");
 }
 
 // `runs show`: the final re-evaluation beside the in-run fitness.
@@ -161,7 +162,7 @@ int show(RunDb& db, const std::string& run, bool as_json) {
     if (i.status == Status::Failed) fmt::print("       error: {}\n", i.error.substr(0, i.error.find('\n')));
     std::vector<double> seeds = seed_fitness(db, i);
     if (seeds.size() > 1) {
-      MeanInterval m = bootstrap_mean(seeds, 0.9, 0, 0);  // mean and sd only: no resampling
+      MeanInterval m = bootstrap_mean(seeds, kIntervalLevel, 0, 0);  // mean and sd only: no resampling
       fmt::print("       seeds: {:.4g} (mean {:.4g}, sd {:.3g})\n", fmt::join(seeds, " "), m.mean, m.sd);
     }
   }

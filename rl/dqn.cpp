@@ -295,11 +295,7 @@ void Dqn::load_weights(const std::string& dir) {
 
 void Dqn::save_checkpoint(const std::string& dir) const {
   const Impl& m = *impl_;
-  std::filesystem::create_directories(dir);
-  save_to_file(m.a, dir + "/a.pt");
-  save_to_file(m.b, dir + "/b.pt");
-  save_to_file(m.a_target, dir + "/a_target.pt");
-  save_to_file(m.b_target, dir + "/b_target.pt");
+  save_weights(dir);
   save_to_file(m.a_adam.to_tensors(), dir + "/a_opt.pt");
   save_to_file(m.b_adam.to_tensors(), dir + "/b_opt.pt");
   m.replay.save(dir + "/replay");
@@ -307,17 +303,13 @@ void Dqn::save_checkpoint(const std::string& dir) const {
 
 void Dqn::load_checkpoint(const std::string& dir) {
   Impl& m = *impl_;
-  torch::load(m.a, dir + "/a.pt");
-  torch::load(m.b, dir + "/b.pt");
-  torch::load(m.a_target, dir + "/a_target.pt");
-  torch::load(m.b_target, dir + "/b_target.pt");
+  load_weights(dir);
   std::vector<torch::Tensor> a_state, b_state;  // torch::load appends to a vector
   torch::load(a_state, dir + "/a_opt.pt");
   m.a_adam.from_tensors(a_state);
   torch::load(b_state, dir + "/b_opt.pt");
   m.b_adam.from_tensors(b_state);
   m.replay.load(dir + "/replay");
-  m.rebuild_views();
 }
 
 }  // namespace rv::rl

@@ -271,13 +271,7 @@ void Sac::load_weights(const std::string& dir) {
 
 void Sac::save_checkpoint(const std::string& dir) const {
   const Impl& m = *impl_;
-  std::filesystem::create_directories(dir);
-  save_to_file(m.actor, dir + "/actor.pt");
-  save_to_file(m.q1, dir + "/q1.pt");
-  save_to_file(m.q2, dir + "/q2.pt");
-  save_to_file(m.q1_target, dir + "/q1_target.pt");
-  save_to_file(m.q2_target, dir + "/q2_target.pt");
-  save_to_file(m.log_alpha, dir + "/log_alpha.pt");
+  save_weights(dir);
   save_to_file(*m.actor_opt, dir + "/actor_opt.pt");
   save_to_file(*m.critic_opt, dir + "/critic_opt.pt");
   save_to_file(*m.alpha_opt, dir + "/alpha_opt.pt");
@@ -286,22 +280,11 @@ void Sac::save_checkpoint(const std::string& dir) const {
 
 void Sac::load_checkpoint(const std::string& dir) {
   Impl& m = *impl_;
-  torch::load(m.actor, dir + "/actor.pt");
-  torch::load(m.q1, dir + "/q1.pt");
-  torch::load(m.q2, dir + "/q2.pt");
-  torch::load(m.q1_target, dir + "/q1_target.pt");
-  torch::load(m.q2_target, dir + "/q2_target.pt");
-  torch::Tensor alpha;
-  torch::load(alpha, dir + "/log_alpha.pt");
-  {
-    torch::NoGradGuard no_grad;
-    m.log_alpha.copy_(alpha);
-  }
+  load_weights(dir);
   torch::load(*m.actor_opt, dir + "/actor_opt.pt");
   torch::load(*m.critic_opt, dir + "/critic_opt.pt");
   torch::load(*m.alpha_opt, dir + "/alpha_opt.pt");
   m.buffer.load(dir + "/replay.bin");
-  m.rebuild_views();  // loading may have replaced the parameters' storage
 }
 
 void set_torch_threads(int threads) {

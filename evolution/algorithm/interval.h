@@ -15,13 +15,17 @@
 
 namespace rv::evo {
 
+// The coverage of every interval revolvec reports (runs show, runs best,
+// best.rv, the report page through the JSON's `level`, bench/study.py).
+inline constexpr double kIntervalLevel = 0.9;
+
 struct MeanInterval {
   double mean = 0, lo = 0, hi = 0;
   double sd = 0;  // sample standard deviation (0 for one value)
   int n = 0;
 };
 
-MeanInterval bootstrap_mean(std::span<const double> values, double level = 0.9, uint64_t seed = 0,
+MeanInterval bootstrap_mean(std::span<const double> values, double level = kIntervalLevel, uint64_t seed = 0,
                             int resamples = 2000);
 
 }  // namespace rv::evo

@@ -456,8 +456,8 @@ void EvolutionLoop::write_best() {
     best = db_.find(final->best);
     header = fmt::format(
         "# best of run {}: individual {} (generation {}), re-evaluated fitness {:.6g} "
-        "[90% interval {:.6g} to {:.6g}] over {} fresh seeds; in-run fitness {:.6g}\n",
-        dir_.root(), best->id, best->generation, s.fresh.mean, s.fresh.lo, s.fresh.hi, s.fresh.n,
+        "[{:g}% interval {:.6g} to {:.6g}] over {} fresh seeds; in-run fitness {:.6g}\n",
+        dir_.root(), best->id, best->generation, s.fresh.mean, kIntervalLevel * 100, s.fresh.lo, s.fresh.hi, s.fresh.n,
         s.in_run.value_or(NAN));
   }
   write_file_atomic(dir_.best_path(), header + best->program);

@@ -48,7 +48,7 @@ std::optional<FinalEvaluation> final_evaluation(const RunDb& db) {
   for (auto& [id, s] : by_id) {
     std::optional<Individual> ind = db.find(id);
     if (ind) s.in_run = ind->fitness, s.in_run_raw = ind->raw_fitness;
-    s.fresh = bootstrap_mean(s.values, 0.9, static_cast<uint64_t>(id));
+    s.fresh = bootstrap_mean(s.values, kIntervalLevel, static_cast<uint64_t>(id));
     f.scores.push_back(std::move(s));
   }
   std::stable_sort(f.scores.begin(), f.scores.end(), [](const FinalScore& a, const FinalScore& b) {
@@ -84,7 +84,7 @@ nlohmann::json to_json(const FinalEvaluation& f) {
                     {"lo", any ? json(s.fresh.lo) : json()}, {"hi", any ? json(s.fresh.hi) : json()},
                     {"planned", s.planned}, {"failed", s.failed}});
   }
-  return {{"complete", f.complete}, {"best", f.best ? json(f.best) : json()}, {"level", 0.9}, {"individuals", rows}};
+  return {{"complete", f.complete}, {"best", f.best ? json(f.best) : json()}, {"level", kIntervalLevel}, {"individuals", rows}};
 }
 
 CompileRates& CompileRates::operator+=(const CompileRates& other) {

@@ -83,7 +83,7 @@
     const fin = data.final_evaluation;
     if (fin) {
       const text = fin.individuals.map(r => "#" + r.id + ": " + (r.mean === null ? "no fresh seed trained" :
-        fmt(r.mean, 4) + " [90% " + fmt(r.lo, 4) + " to " + fmt(r.hi, 4) + "] over " + r.fitness.length +
+        fmt(r.mean, 4) + " [" + Math.round(fin.level * 100) + "% " + fmt(r.lo, 4) + " to " + fmt(r.hi, 4) + "] over " + r.fitness.length +
         " fresh seeds") + ", in-run " + fmt(r.in_run_fitness, 4)).join("; ");
       rows.push(["final re-evaluation", (fin.complete ? "" : "not complete yet: ") + text +
         (fin.complete && fin.best !== null ? " (the best individual is named by it)" : "")]);
