@@ -52,8 +52,8 @@ def parse_args(argv):
     p.add_argument("--individuals", type=int, default=6)
     p.add_argument("--final-top-k", type=int, default=2)
     p.add_argument("--final-seeds", type=int, default=3)
-    p.add_argument("--reference-children", type=int, default=6,
-                   help="warm children per task and warm method (first run seed) also trained cold")
+    p.add_argument("--reference-children", type=int, default=0,
+                   help="warm children per warm run also trained cold (0: all of them)")
     p.add_argument("--jobs", type=int, default=2, help="runs at once (each trains one at a time)")
     p.add_argument("--set", action="append", default=[], help="more run settings, key=value")
     p.add_argument("--train-set", action="append", default=[], help="trainer settings, key=value (e.g. sac.hidden=[64,64])")
@@ -142,11 +142,12 @@ def warm_children(a, task, method, seed):
     con = sqlite3.connect(f"file:{os.path.join(d, 'run.db')}?mode=ro", uri=True)
     rows = con.execute("SELECT id, result FROM individuals WHERE warm_from != '[]' AND result != '' ORDER BY id").fetchall()
     con.close()
-    return [(i, json.loads(r)) for i, r in rows][: a.reference_children]
+    children = [(i, json.loads(r)) for i, r in rows]
+    return children[: a.reference_children] if a.reference_children > 0 else children
 
 
 def cold_references(a, task, method, seed):
-    """Each of the first warm children of a run, its program trained cold on its seed."""
+    """Each warm child of a run (or the first --reference-children), its program trained cold on its seed."""
     d = os.path.join(a.out, "runs", f"{task}-{method}-{seed}")
     for i, r in warm_children(a, task, method, seed):
         train(a, os.path.join(d, "individuals", str(i), "program.rv"), task, a.steps, r["seed"],
@@ -162,7 +163,7 @@ def run_all(a):
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for f in [pool.submit(fn, *args) for fn, args in jobs]:
             f.result()
-        refs = [pool.submit(cold_references, a, t, m, a.seeds[0]) for t in a.tasks for m in a.methods if m in WARM]
+        refs = [pool.submit(cold_references, a, t, m, s) for t in a.tasks for m in a.methods if m in WARM for s in a.seeds]
         for f in refs:
             f.result()
 
@@ -236,7 +237,15 @@ def warm_ratios(a, task, method):
     reached cold at the end of a cold training, as a share of the cold steps
     (None: not reached), and its evaluated fitness beside the cold training's."""
     out, pairs = [], []
-    seed = a.seeds[0]
+    for seed in a.seeds:
+        more_out, more_pairs = warm_ratios_of_run(a, task, method, seed)
+        out += more_out
+        pairs += more_pairs
+    return out, pairs
+
+
+def warm_ratios_of_run(a, task, method, seed):
+    out, pairs = [], []
     d = os.path.join(a.out, "runs", f"{task}-{method}-{seed}")
     con = sqlite3.connect(f"file:{os.path.join(d, 'run.db')}?mode=ro", uri=True)
     dirs = dict(con.execute("SELECT id, train_dir FROM individuals").fetchall())
